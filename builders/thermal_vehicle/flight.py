@@ -1,0 +1,289 @@
+"""Flight histories of the IC3X thermal analyses and the heat fluxes they put on the heating
+stations (seed 6.2.4): the 520 s cruise, then the 37.5 s terminal phase.
+
+* :data:`CRUISE`: Mach 6 at 22.9 km for 520 s at the seed's cruise trim angle of attack
+  (:data:`hsv_cosim.builders.ic3x_flight.CRUISE`, seed Figure 6.15), steady.
+* :data:`TERMINAL`: a documented STAND-IN for the seed's GPOPS-II optimised terminal trajectory
+  (seed 6.2.3, Figure 6.19, an image; the optimisation is issue 14's), which it shares only the
+  end points and the duration with: from Mach 6 at 22.9 km to Mach 2.6 at ground level in
+  37.5 s (seed 6.2.3: 49.1 km range, final Mach 2.6). Its shape is a smooth descent, every part
+  of it chosen (:data:`CHOICES`): the altitude ``h0 (1 - 2 tau^2 + tau^3)`` (tau = t / 37.5;
+  level at the start, 43 deg down at the ground), the Mach number ``6 - 3.4 tau^2``, the angle of
+  attack linear from -2 deg (nose down) to +1 deg. The pitch-over from the cruise trim (+2.3 deg)
+  to the terminal phase is instantaneous at t = 0 (seed 6.2.4: "transition from the trim
+  condition at the end of cruise to the condition at the beginning of the terminal phase is
+  considered instantaneous"). Replace it by issue 14's trajectory when that exists.
+
+Edge conditions (:func:`station_edge_conditions`) are what the aero FMU publishes: the panel
+loads of :func:`hsv_cosim.fmus.physics.panel_aero.loads` (shock-expansion, the aero FMUs'
+default and the systems' method) and their station means
+(:func:`~hsv_cosim.fmus.physics.panel_aero.station_conditions`) on the component's aero-dataset
+mesh, rigid and undeflected. Heat fluxes (:class:`StationFlux`) are the heating FMU's:
+:func:`hsv_cosim.fmus.physics.heating.station_heating` on the component's heating dataset with
+the FMU's default parameters (turbulent everywhere, equilibrium stagnation heating, Lewis 1), at
+each wall face's own temperature. The seed took the flow conditions of the nearest 0.1 s record
+(6.2.4); here they are cached on a 0.1 s grid and interpolated linearly.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import NamedTuple
+
+import numpy as np
+
+from hsv_cosim.fmus.physics import heating as ht
+from hsv_cosim.fmus.physics import heating_stagnation as hs
+from hsv_cosim.fmus.physics import panel_aero as pa
+from hsv_cosim.fmus.physics.atmosphere import M0, R_STAR, us1976
+
+from .. import ic3x_flight
+from ..aero_datasets import DATASETS, buried_root_faces
+from ..component_bases import vehicle_mesh
+from ..heating_datasets import component_stations, heating_dataset
+
+R_AIR = R_STAR / M0    # J/(kg K), the aero and heating FMUs' gas constant (1976 standard)
+GAMMA = 1.4            # the aero FMU's default ratio of specific heats
+COMPONENTS = ("ic3x_body", "ic3x_fin")
+
+#: name -> (value, unit, where it came from)
+CHOICES = {
+    "cruise_duration": (520.0, "s", "seed 6.2.4: 500 nautical miles in about 520 s"),
+    "terminal_duration": (37.5, "s", "seed 6.2.3: the representative terminal trajectory"),
+    "terminal_end": ((2.6, 0.0), "Mach, m", "seed 6.2.3: final Mach 2.6 at ground level"),
+    "terminal_altitude": ("h0 (1 - 2 tau^2 + tau^3)", "-",
+                          "chosen stand-in: level at the start (the descent begins after the "
+                          "pitch-over), dh/dt = -h0/37.5 s = -611 m/s at the ground (43 deg "
+                          "below the horizon at 887 m/s), the tropopause (11 km) at 22.9 s "
+                          "(seed: 26.4 s)"),
+    "terminal_mach": ("6 - 3.4 tau^2", "-",
+                      "chosen stand-in: the deceleration grows as the air thickens; with the "
+                      "altitude above the horizontal range is 48.6 km (seed 49.1 km)"),
+    "terminal_alpha": ((-2.0, 1.0), "deg", "chosen stand-in: nose down after the instantaneous "
+                                           "pitch-over (seed 6.2.5: 'switched from a nose-up "
+                                           "to a nose-down angle of attack'), linear to a "
+                                           "slight pull-up at the ground"),
+    "terminal_knots": (0.5, "s", "chosen: the stand-in's formulas sampled every 0.5 s, linear "
+                                 "in between"),
+    "edge_grid": (0.1, "s", "seed 6.2.4: aerodynamic solutions every 0.1 s (the seed took the "
+                            "nearest; here linear interpolation)"),
+    "heating_parameters": ({"transition": 0.0, "equilibrium": True, "lewis": 1.0}, "-",
+                           "the heating FMU's defaults: turbulent everywhere (the seed's worst "
+                           "case), equilibrium post-shock state, Lewis number 1"),
+}
+
+
+class FlightPoint(NamedTuple):
+    """One flight condition with its 1976-atmosphere freestream."""
+
+    mach: float
+    alt: float        #: geometric altitude, m
+    alpha: float      #: rad
+    beta: float       #: rad
+    p_inf: float      #: Pa
+    T_inf: float      #: K
+    rho_inf: float    #: kg/m^3
+    V_inf: float      #: m/s
+
+
+@dataclass(frozen=True, eq=False)
+class FlightHistory:
+    """Mach number, altitude, angle of attack and sideslip at knot times ``t`` (s from the
+    phase's start), linear in between."""
+
+    name: str
+    t: np.ndarray
+    mach: np.ndarray
+    alt: np.ndarray
+    alpha: np.ndarray
+    beta: np.ndarray
+    description: str = field(default="", compare=False)
+
+    def __post_init__(self):
+        for k in ("t", "mach", "alt", "alpha", "beta"):
+            v = np.array(getattr(self, k), dtype=float)
+            v.flags.writeable = False
+            object.__setattr__(self, k, v)
+        if self.t.ndim != 1 or len(self.t) < 2 or np.any(np.diff(self.t) <= 0.0):
+            raise ValueError("knot times must increase, at least two")
+        if any(getattr(self, k).shape != self.t.shape for k in ("mach", "alt", "alpha", "beta")):
+            raise ValueError("mach, alt, alpha, beta need one value per knot")
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1] - self.t[0])
+
+    def at(self, t: float) -> FlightPoint:
+        """The flight condition at time ``t`` (clamped to the history's span)."""
+        t = float(np.clip(t, self.t[0], self.t[-1]))
+        mach, alt, alpha, beta = (float(np.interp(t, self.t, getattr(self, k)))
+                                  for k in ("mach", "alt", "alpha", "beta"))
+        atm = us1976(alt)
+        return FlightPoint(mach, alt, alpha, beta, float(atm.p), float(atm.T), float(atm.rho),
+                           mach * float(atm.a))
+
+    def segments_constant(self) -> np.ndarray:
+        """Per knot interval: True where the flight condition does not change over it."""
+        v = np.column_stack([self.mach, self.alt, self.alpha, self.beta])
+        return np.all(np.diff(v, axis=0) == 0.0, axis=1)
+
+
+def _cruise() -> FlightHistory:
+    c = ic3x_flight.CRUISE
+    d = CHOICES["cruise_duration"][0]
+    return FlightHistory("cruise", [0.0, d], [c["mach"]] * 2, [c["alt0"]] * 2,
+                         [np.radians(c["alpha_deg"])] * 2, [0.0, 0.0],
+                         description=f"steady Mach {c['mach']:g} at {c['alt0'] / 1e3:g} km, "
+                                     f"alpha {c['alpha_deg']:g} deg, {d:g} s (seed 6.2.4)")
+
+
+def _terminal() -> FlightHistory:
+    c = ic3x_flight.CRUISE
+    d = CHOICES["terminal_duration"][0]
+    m_end, h_end = CHOICES["terminal_end"][0]
+    a0, a1 = np.radians(CHOICES["terminal_alpha"][0])
+    t = np.linspace(0.0, d, int(round(d / CHOICES["terminal_knots"][0])) + 1)
+    tau = t / d
+    alt = h_end + (c["alt0"] - h_end) * (1.0 - 2.0 * tau ** 2 + tau ** 3)
+    mach = c["mach"] + (m_end - c["mach"]) * tau ** 2
+    return FlightHistory("terminal", t, mach, alt, a0 + (a1 - a0) * tau, np.zeros_like(t),
+                         description="stand-in terminal descent, Mach 6 at 22.9 km to Mach 2.6 "
+                                     "at ground level in 37.5 s (see the module docstring)")
+
+
+CRUISE = _cruise()
+TERMINAL = _terminal()
+
+
+# ---------------------------------------------------------------------------- edge conditions
+class _Panels(NamedTuple):
+    vertices: np.ndarray
+    triangles: np.ndarray
+    indicator: object      # (S, T) sparse: the stations' wetted panels
+    station_names: list
+
+
+@lru_cache(maxsize=None)
+def _panels(component: str) -> _Panels:
+    """The component's aero-dataset mesh and its heating stations (the wetted panels only, as
+    :func:`hsv_cosim.builders.aero_datasets.make_dataset` keeps them)."""
+    if component not in COMPONENTS:
+        raise ValueError(f"component must be one of {COMPONENTS}, not {component!r}")
+    ds = DATASETS[component]
+    mesh = vehicle_mesh(ds.vehicle, ds.n_panels).submesh(list(ds.groups), name=ds.name)
+    buried = buried_root_faces(mesh)
+    stations = component_stations(component)
+    panels = [np.setdiff1d(st.triangles, buried) for st in stations]
+    # the aero dataset keeps the station's triangles in their mesh order
+    panels = [st.triangles[np.isin(st.triangles, p)] for st, p in zip(stations, panels)]
+    return _Panels(mesh.vertices, mesh.triangles, pa.station_indicator(panels, mesh.n_triangles),
+                   [st.name for st in stations])
+
+
+def station_names(component: str) -> list:
+    """The component's heating-station names, in the aero and heating FMUs' order."""
+    return list(_panels(component).station_names)
+
+
+def station_edge_conditions(component: str, point: FlightPoint):
+    """``(p_e, T_e, M_e, V_e)``, arrays over the component's stations, at flight ``point``:
+    what the component's aero FMU publishes there (rigid, undeflected, shock-expansion)."""
+    p = _panels(component)
+    a_inf = np.sqrt(GAMMA * R_AIR * point.T_inf)
+    lo = pa.loads(p.vertices, p.triangles, mach=point.mach, p_inf=point.p_inf,
+                  alpha=point.alpha, beta=point.beta, method=pa.SHOCK_EXPANSION, a_inf=a_inf,
+                  gamma=GAMMA)
+    edge = pa.station_conditions(p.indicator, lo.geometry.areas, lo.p_ratio, lo.T_ratio,
+                                 lo.mach, lo.regime, point.p_inf, point.T_inf, R_AIR, GAMMA)
+    return tuple(edge.T.copy())
+
+
+def _edge_grid(history: FlightHistory, dt: float) -> np.ndarray:
+    """Times at which the edge conditions are cached: the knots, refined to at most ``dt``
+    inside every knot interval where the flight condition changes."""
+    out = [history.t[:1]]
+    for k, const in enumerate(history.segments_constant()):
+        a, b = history.t[k], history.t[k + 1]
+        n = 1 if const else max(1, int(np.ceil((b - a) / dt - 1e-9)))
+        out.append(np.linspace(a, b, n + 1)[1:])
+    return np.concatenate(out)
+
+
+# ------------------------------------------------------------------------------ heat fluxes
+@lru_cache(maxsize=None)
+def _stations(component: str) -> ht.Stations:
+    """The heating stations of the component's heating dataset (what the heating FMU reads)."""
+    data = heating_dataset(component)
+    return ht.check_stations(ht.Stations(data.station_kind, data.station_running_length,
+                                         data.station_radius, data.station_sweep,
+                                         data.station_emissivity))
+
+
+class StationFlux:
+    """The heating FMU's net wall heat flux along a flight history, for FE wall faces.
+
+    ``face_station[j]`` is the station index (into :func:`station_names`) of wall face j. As a
+    :class:`hsv_cosim.builders.thermal.Flux` law: ``flux(t, T_face)`` -> q (W/m^2 into the wall,
+    convection minus radiation) per face at time ``t`` (s from the history's start) and the
+    faces' temperatures; :meth:`dq_dT` its derivative for Newton's tangent. The edge conditions
+    are cached on a grid (:data:`CHOICES` ``edge_grid``) and interpolated linearly.
+    """
+
+    def __init__(self, component: str, history: FlightHistory, face_station=None,
+                 dt: float | None = None):
+        self.component, self.history = component, history
+        stations = _stations(component)
+        n = len(stations.kind)
+        fs = np.arange(n) if face_station is None else np.asarray(face_station, int)
+        if fs.size and (fs.min() < 0 or fs.max() >= n):
+            raise ValueError(f"face_station holds indices outside the {n} stations")
+        self.face_station = fs
+        self.stations = ht.Stations(*(np.asarray(v)[fs] for v in stations))
+        self.grid = _edge_grid(history, dt or CHOICES["edge_grid"][0])
+        self.edge = np.array([station_edge_conditions(component, history.at(t))
+                              for t in self.grid])                      # (k, 4, S)
+        self._shock_for, self._shock = None, None
+        self.parameters = dict(CHOICES["heating_parameters"][0])
+
+    def edge_at(self, t: float) -> np.ndarray:
+        """(4, S) edge conditions at ``t``, linear between the grid times."""
+        g = self.grid
+        t = float(np.clip(t, g[0], g[-1]))
+        k = int(np.clip(np.searchsorted(g, t, side="right") - 1, 0, len(g) - 2))
+        w = (t - g[k]) / (g[k + 1] - g[k])
+        return (1.0 - w) * self.edge[k] + w * self.edge[k + 1]
+
+    def _freestream_shock(self, t: float):
+        fp = self.history.at(t)
+        key = (fp.p_inf, fp.T_inf, fp.V_inf)
+        if key != self._shock_for:
+            self._shock = hs.post_shock_state(*key, equilibrium=self.parameters["equilibrium"])
+            self._shock_for = key
+        return fp, self._shock
+
+    def heating(self, t: float, T_face) -> ht.StationHeating:
+        """The full :class:`~hsv_cosim.fmus.physics.heating.StationHeating` per face."""
+        fp, shock = self._freestream_shock(t)
+        p_e, T_e, M_e, V_e = self.edge_at(t)[:, self.face_station]
+        return ht.station_heating(self.stations, p_e, T_e, M_e, V_e, T_face, p_inf=fp.p_inf,
+                                  T_inf=fp.T_inf, V_inf=fp.V_inf, shock=shock,
+                                  **self.parameters)
+
+    def __call__(self, t: float, T_face) -> np.ndarray:
+        return self.heating(t, T_face).q_w
+
+    def dq_dT(self, t: float, T_face, h: float = 0.01) -> np.ndarray:
+        """dq/dT_w per face by a central difference of ``h`` kelvin."""
+        T = np.asarray(T_face, float)
+        return (self(t, T + h) - self(t, T - h)) / (2.0 * h)
+
+
+def station_flux(component: str, history: FlightHistory, t: float, T_w) -> np.ndarray:
+    """Net heat flux into the wall at every station of ``component`` at time ``t`` of
+    ``history`` for the station wall temperatures ``T_w`` (the heating FMU's ``q_w``), with the
+    edge conditions of that instant (no grid)."""
+    fp = history.at(t)
+    stations = _stations(component)
+    return ht.station_heating(stations, *station_edge_conditions(component, fp), T_w,
+                              p_inf=fp.p_inf, T_inf=fp.T_inf, V_inf=fp.V_inf,
+                              **CHOICES["heating_parameters"][0]).q_w
