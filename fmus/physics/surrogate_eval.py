@@ -73,12 +73,20 @@ def n_monomials(nx, degree):
 
 @lru_cache(maxsize=64)
 def _feature_plan(nx, degree):
-    """For each term q >= 1 of :func:`monomial_terms`: the term it extends (its first d-1
-    variables) and the variable it multiplies by (computed once per (nx, degree): an FMU
-    evaluates the features every fixed-point iteration)."""
+    """For each degree d >= 1: the column range [start, stop) of its terms in
+    :func:`monomial_terms`, the term each extends (its first d-1 variables, of degree d-1) and
+    the variable it multiplies by (computed once per (nx, degree): an FMU evaluates the features
+    every fixed-point iteration, and one fancy-indexing product per degree replaces a Python
+    loop over the terms)."""
     terms = monomial_terms(nx, degree)
     index = {t: q for q, t in enumerate(terms)}
-    return tuple((q, index[t[:-1]], t[-1]) for q, t in enumerate(terms[1:], start=1))
+    plan = []
+    for d in range(1, int(degree) + 1):
+        cols = [q for q, t in enumerate(terms) if len(t) == d]   # contiguous: terms go by degree
+        plan.append((cols[0], cols[-1] + 1,
+                     np.array([index[terms[q][:-1]] for q in cols], dtype=np.intp),
+                     np.array([terms[q][-1] for q in cols], dtype=np.intp)))
+    return tuple(plan)
 
 
 def poly_features(z, degree):
@@ -86,11 +94,12 @@ def poly_features(z, degree):
     z = np.atleast_2d(np.asarray(z, float))
     m, nx = z.shape
     plan = _feature_plan(nx, int(degree))
-    F = np.empty((m, len(plan) + 1))
+    F = np.empty((m, n_monomials(nx, int(degree))))
     F[:, 0] = 1.0
     # build degree by degree: a term of degree d = (its first d-1 variables) * last variable
-    for q, parent, var in plan:
-        F[:, q] = F[:, parent] * z[:, var]
+    # (the same single product per term as term by term: bit-identical features)
+    for start, stop, parents, variables in plan:
+        F[:, start:stop] = F[:, parents] * z[:, variables]
     return F
 
 

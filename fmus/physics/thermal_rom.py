@@ -25,19 +25,26 @@ is at most ``tol`` in the 2-norm. Because the columns of ``Phi`` are orthonormal
 ``delta`` in ``a`` changes no nodal temperature by more than ``||delta||_2``: ``tol`` is a bound
 in kelvin on every node's temperature (default :data:`TOL`).
 
+:func:`advance` steps one communication interval in equal substeps, each loop started from the
+previous substep's increment extrapolated, and halves a substep whose loop does not converge
+(the Picard map contracts by about dt times the slope of the properties).
+
 The properties come from a property ROM (:mod:`.surrogate_eval`, trained offline) whose output
 vector is laid out by :func:`pack_properties`: the row-major upper triangles of ``C_r`` and
 ``K_r``, then ``g_r``. Pure numpy, no FMI (DESIGN section 2).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import lru_cache
+import math
 from typing import Callable
 
 import numpy as np
 
 TOL = 1e-6          # K: the fixed-point loop's bound on the change of a_1 (2-norm)
 MAX_ITERATIONS = 50
+MAX_HALVINGS = 4    # a substep that does not converge is retried down to 1/16 of its length
 
 
 class ConvergenceError(ArithmeticError):
@@ -55,6 +62,18 @@ def _upper(n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.triu_indices(n)
 
 
+@lru_cache(maxsize=16)
+def _symmetric_gather(n: int) -> np.ndarray:
+    """(2, n, n) positions in a packed property vector of every entry of C_r and K_r (entry
+    (i, j) and (j, i) both read the upper triangle's): one fancy index unpacks both matrices."""
+    iu = _upper(n)
+    nt = len(iu[0])
+    pos = np.empty((n, n), dtype=np.intp)
+    pos[iu[0], iu[1]] = np.arange(nt)
+    pos[iu[1], iu[0]] = np.arange(nt)
+    return np.stack([pos, pos + nt])
+
+
 def pack_properties(C: np.ndarray, K: np.ndarray, g: np.ndarray) -> np.ndarray:
     """[upper(C_r) row-major, upper(K_r) row-major, g_r] (the property ROMs' output layout)."""
     iu = _upper(C.shape[-1])
@@ -68,15 +87,8 @@ def unpack_properties(y: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray, np
     if y.shape[-1] != n_property_outputs(n):
         raise ValueError(f"a packed property vector of {n} modes has "
                          f"{n_property_outputs(n)} entries, got {y.shape[-1]}")
-    iu = _upper(n)
-    nt = len(iu[0])
-    out = []
-    for block in (y[..., :nt], y[..., nt:2 * nt]):
-        M = np.empty(y.shape[:-1] + (n, n))
-        M[..., iu[0], iu[1]] = block
-        M[..., iu[1], iu[0]] = block
-        out.append(M)
-    return out[0], out[1], y[..., 2 * nt:]
+    CK = y[..., _symmetric_gather(n)]              # (..., 2, n, n)
+    return CK[..., 0, :, :], CK[..., 1, :, :], y[..., n * (n + 1):]
 
 
 Properties = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]
@@ -90,19 +102,66 @@ def crank_nicolson_step(a0: np.ndarray, f_mean: np.ndarray, dt: float, propertie
     :class:`ConvergenceError` when the fixed-point loop has not met ``tol`` (K, see the module
     docstring) after ``max_iterations`` or produced a non-finite iterate."""
     a1 = np.array(a0 if a_guess is None else a_guess, dtype=float)
-    change = np.inf
+    change = math.inf
     for it in range(1, max_iterations + 1):
         C, K, g = properties(0.5 * (a0 + a1))
         rhs = f_mean - g - K @ a0
         new = a0 + np.linalg.solve(C / dt + 0.5 * K, rhs)
-        change = float(np.linalg.norm(new - a1))
+        d = new - a1
+        change = math.sqrt(float(d @ d))      # the 2-norm; not finite iff the iterate is not
         a1 = new
-        if not np.all(np.isfinite(a1)):
+        if not math.isfinite(change):
             break
         if change <= tol:
             return a1, it
     raise ConvergenceError(f"Crank-Nicolson fixed point not converged after {it} iterations "
                            f"(last change {change:.3g} K, tolerance {tol:.3g} K, dt = {dt:g} s)")
+
+
+@dataclass(frozen=True)
+class Advance:
+    """What :func:`advance` did over one interval: the coordinates reached, the last substep's
+    increment and length (the next call's extrapolated start, ``last``), the most fixed-point
+    iterations any substep took, and the number of substeps (more than planned when some were
+    halved)."""
+
+    a: np.ndarray
+    last: tuple[np.ndarray, float]
+    iterations: int
+    substeps: int
+
+
+def advance(a0: np.ndarray, f_mean: np.ndarray, h: float, max_substep: float,
+            properties: Properties, tol: float = TOL,
+            last: tuple[np.ndarray, float] | None = None,
+            halvings: int = MAX_HALVINGS) -> Advance:
+    """Integrate over ``h`` under the constant mean load ``f_mean`` in equal substeps no longer
+    than ``max_substep`` (:func:`substeps`). Each substep's fixed point starts from the previous
+    substep's increment extrapolated (``last``: (increment, its step length), e.g. from the
+    previous call; None starts from ``a0``): about one iteration fewer per step on a smooth
+    trajectory. A substep whose fixed point does not converge is retried as two halves, down to
+    ``halvings`` levels (the contraction of the Picard loop grows with dt times the slope of
+    the properties); :class:`ConvergenceError` when even the smallest does not converge."""
+    count, dt = substeps(h, max_substep)
+    a, most, done = np.asarray(a0, float), 0, 0
+    for _ in range(count):
+        a, last, it, n = _substep(a, f_mean, dt, properties, tol, last, halvings)
+        most, done = max(most, it), done + n
+    return Advance(a, last, most, done)
+
+
+def _substep(a0, f_mean, dt, properties, tol, last, halvings):
+    """One substep of :func:`advance`, halved recursively when its fixed point fails."""
+    guess = None if last is None else a0 + last[0] * (dt / last[1])
+    try:
+        a1, it = crank_nicolson_step(a0, f_mean, dt, properties, tol, a_guess=guess)
+        return a1, (a1 - a0, dt), it, 1
+    except ConvergenceError:
+        if halvings <= 0:
+            raise
+    a_half, last, it1, n1 = _substep(a0, f_mean, 0.5 * dt, properties, tol, None, halvings - 1)
+    a1, last, it2, n2 = _substep(a_half, f_mean, 0.5 * dt, properties, tol, last, halvings - 1)
+    return a1, last, max(it1, it2), n1 + n2
 
 
 def integrate(a0: np.ndarray, f_mean: np.ndarray, dt: float, n_steps: int,

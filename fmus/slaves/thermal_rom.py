@@ -3,21 +3,33 @@
 A thin FMI shell over :mod:`..physics.thermal_rom`, configured entirely by its dataset
 (:class:`..datasets.ThermalRomDataset`): the station heat fluxes ``q[1..N]`` come in (W/m^2,
 positive into the wall), are mapped onto the modes by the dataset's ``Phi^T B`` and drive the
-generalised heat equation, stepped by Crank-Nicolson in substeps of at most ``max_substep`` with
-the property ROM (C_r, K_r, g_r of the modal coordinates) evaluated at each step's midpoint in a
-fixed-point loop to ``tol`` (K).
+generalised heat equation from the coordinates ``a_start`` (default: the dataset's initial
+state), stepped by Crank-Nicolson in substeps of at most ``max_substep`` with the property ROM
+(C_r, K_r, g_r of the modal coordinates) evaluated at each step's midpoint in a fixed-point loop
+to ``tol`` (K), started from the previous substep's increment extrapolated (kept in the FMU
+state, so a rollback restores it too). A substep whose loop does not converge is halved, up to
+four times (:func:`..physics.thermal_rom.advance`), before the step returns fmi2Discard (retry
+with a smaller step).
 
 Input timing: a step [t, t+h] takes ``q`` as the window mean (the trapezoidal load
-(f(t) + f(t+h))/2 of (2.83)); the build annotation says so (``inputTiming="mean"``).
+(f(t) + f(t+h))/2 of (2.83)): the engine's default, so the build annotation declares no
+``inputTiming``.
+
+Outside the training range: the property ROM is evaluated at the coordinates clipped to its
+training box (the nearest trained point), never extrapolated. The seed found that the
+extrapolated properties make the solution diverge, and so did we: after one step of 1e6 W/m^2
+fluxes the polynomial's C_r, K_r, far outside the box, stopped the fixed point converging, and
+every later step was refused. Holding the properties at the box's edge is what a material table
+does outside its range; the temperatures stay a solution of a heat equation with
+positive-definite C_r, K_r (bounded, converging), only with properties that are no longer those
+of the temperature field. ``out_of_range`` flags it, ``range_excess`` says how far (in box
+widths), and a warning is logged once per excursion.
 
 Outputs: the modal coordinates ``a``, the wall temperature at every station and the temperature
 at every probe (rows of the modes), the minimum and maximum nodal temperature per material,
-``out_of_range`` (a coordinate has left the property ROM's training range: the seed found that
-the extrapolated properties make the solution diverge) with ``range_excess`` (how far, in box
-widths), logged as a warning once per excursion, and ``iterations`` (the most fixed-point
-iterations a substep of the last step took). A fixed-point loop that does not converge returns
-fmi2Discard (retry with a smaller step); a field with a negative absolute temperature is an
-error.
+``out_of_range`` and ``range_excess``, and ``iterations`` (the most fixed-point iterations a
+substep of the last step took). A field with a non-positive absolute temperature (at the start
+or after a step) is an error naming the inputs that caused it; the step is undone.
 """
 from __future__ import annotations
 
@@ -31,6 +43,9 @@ from .base import FmuInputError, HsvSlave
 
 # Refused station flux: 1e8 W/m^2 is ten times the stagnation heating of a lunar-return capsule
 Q_MAX = 1.0e8  # W/m^2
+# Refused initial coordinate: the modes are orthonormal, so |a_j| bounds the spread it puts
+# between the nodes; 1e4 K is beyond any solid's range
+A_MAX = 1.0e4  # K
 
 
 class ThermalRom(HsvSlave):
@@ -67,6 +82,12 @@ class ThermalRom(HsvSlave):
         self.k_tol = real("tol", "parameter", tr.TOL, unit="K", min=1e-12, max=1.0,
                           description="Fixed-point tolerance: the largest change of any nodal "
                                       "temperature between the last two iterates of a step")
+        self.k_a0 = self.real_array("a_start", n, "parameter", unit="K", min=-A_MAX, max=A_MAX,
+                                    description=lambda i: (
+                                        f"Initial thermal mode coordinate {i + 1} (default: "
+                                        f"the dataset's initial state)"))
+        for k, v in zip(self.k_a0, st.a_init):
+            self._r[k] = float(v)             # the dataset's initial state is the default
         self.o_a = self.real_array("a", n, "output", unit="K", description=lambda i: (
             f"Thermal mode coordinate {i + 1} (POD mode about {d.T_ref:g} K; training range "
             f"[{d.lower[i]:.6g}, {d.upper[i]:.6g}] K)"))
@@ -87,33 +108,34 @@ class ThermalRom(HsvSlave):
         self.o_flag = self.boolean("out_of_range", "output", False,
                                    description="A coordinate is outside the property ROM's "
                                                "training range (its properties are "
-                                               "extrapolated; the seed found this diverges)")
+                                               "held at the nearest trained point)")
         self.o_iter = self.integer("iterations", "output", 0,
                                    description="Most fixed-point iterations a substep of the "
                                                "last step took")
         self.a = st.a_init.copy()
+        self.last = None          # (increment, length) of the last substep: the next's start
         self.warned = False
         self.freeze_interface()
 
     # ------------------------------------------------------------------ FMI life cycle
     def initialize(self):
-        self.a = self.static.a_init.copy()
+        self.a = self.r[self.k_a0].copy()
+        self.last = None
         self.warned = False
         self._write_outputs(self.a)
 
     def _properties(self, a):
-        return tr.unpack_properties(self.static.props.predict(a), self.static.n)
+        # outside the training box the properties are those of the nearest trained point: the
+        # extrapolated polynomial is unbounded there (the seed found the solution diverges)
+        st = self.static
+        return tr.unpack_properties(st.props.predict(np.clip(a, st.lower, st.upper)), st.n)
 
     def do_step(self, current_time, step_size):
         st = self.static
         f = st.flux_modes @ self.r[self.k_q]
-        count, dt = tr.substeps(step_size, float(self.r[self.k_dt]))
-        a, most = self.a, 0
         try:
-            for _ in range(count):
-                a, it = tr.crank_nicolson_step(a, f, dt, self._properties,
-                                               float(self.r[self.k_tol]))
-                most = max(most, it)
+            done = tr.advance(self.a, f, step_size, float(self.r[self.k_dt]), self._properties,
+                              float(self.r[self.k_tol]), self.last)
         except tr.ConvergenceError as e:
             self.log(f"doStep from t = {current_time!r} s (h = {step_size!r} s): {e}; "
                      f"station fluxes {self.suspects()}: retry with a smaller step",
@@ -121,10 +143,10 @@ class ThermalRom(HsvSlave):
             return False
         except np.linalg.LinAlgError as e:
             raise FmuInputError(f"the generalised system is singular ({e}) at coordinates "
-                                f"{a.tolist()}: caused by input {self.suspects()}") from None
-        self._write_outputs(a)   # raises (and the step is undone) on a non-physical field
-        self.a = a
-        self.i[self.o_iter] = most
+                                f"{self.a.tolist()}: caused by input {self.suspects()}") from None
+        self._write_outputs(done.a)   # raises (and the step is undone) on a non-physical field
+        self.a, self.last = done.a, done.last
+        self.i[self.o_iter] = done.iterations
         return True
 
     def _write_outputs(self, a):
@@ -143,6 +165,6 @@ class ThermalRom(HsvSlave):
         self.b[self.o_flag] = not box.inside
         if not box.inside and not self.warned:
             self.log(f"thermal mode coordinates {box.message([f'a[{j + 1}]' for j in range(st.n)])}"
-                     f" of the property ROM: C_r, K_r are extrapolated (the seed found that "
-                     "this diverges)", Fmi2Status.warning)
+                     " of the property ROM: C_r, K_r are held at the nearest trained point "
+                     "(extrapolated, the seed found, the solution diverges)", Fmi2Status.warning)
         self.warned = not box.inside

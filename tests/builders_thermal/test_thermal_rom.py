@@ -181,16 +181,20 @@ def test_fmu_equals_physics(sample_fmu):
 
 def test_out_of_range_flag(sample_fmu):
     """Fluxes far beyond the case push the coordinates out of the training box: the flag and
-    the excess say so (and a warning is logged). The run stops at 1 s: at 1.25 s the
-    extrapolated properties stop the fixed point converging (fmi2Discard, which FMPy's
-    simulate_fmu retries without end; the seed found extrapolation diverges)."""
+    the excess say so, a warning is logged, and the FMU goes on to the end of the case with the
+    properties held at the nearest trained point (extrapolated, they stopped the fixed point
+    converging at 1.25 s and every later step was fmi2Discard: the seed found extrapolation
+    diverges). The excess grows with the cooling, the temperatures stay physical."""
     from fmpy import simulate_fmu
     logged = []
-    res = simulate_fmu(str(sample_fmu), stop_time=1.0, step_size=0.125, debug_logging=False,
+    res = simulate_fmu(str(sample_fmu), stop_time=37.5, step_size=0.125, debug_logging=False,
                        start_values={f"q[{j + 1}]": -3e5 for j in range(10)},
-                       output=["out_of_range", "range_excess"],
+                       output=["out_of_range", "range_excess", "T_min[2]", "iterations"],
                        logger=lambda *args: logged.append(args[-1]))
-    assert res["out_of_range"][-1]
-    assert res["range_excess"][-1] > 0.0
-    assert any(b"training box" in m if isinstance(m, bytes) else "training box" in str(m)
-               for m in logged)
+    assert res["time"][-1] == pytest.approx(37.5)
+    assert res["out_of_range"][-1] and res["range_excess"][-1] > 1.0
+    assert np.all(np.diff(res["range_excess"][res["out_of_range"]]) >= -1e-9)
+    assert 200.0 < res["T_min[2]"][-1] < 1260.0
+    assert res["iterations"].max() <= 10
+    text = [m.decode() if isinstance(m, bytes) else str(m) for m in logged]
+    assert sum("training box" in m and "nearest trained point" in m for m in text) == 1, text
