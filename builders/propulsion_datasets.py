@@ -1,0 +1,95 @@
+"""The two vehicles' scramjets: the start values of the propulsion FMUs' parameters.
+
+An engine is a handful of numbers (no arrays), so it is no ``.npz`` dataset: each propulsion
+FMU gets its engine as the class attribute ``ENGINE`` (``FmuSpec.class_attrs``), whose entries
+are the start values of the parameters of the same names (:mod:`hsv_cosim.fmus.slaves.propulsion`).
+Every value is an engineering choice where the seed gives none; :data:`CHOICES` says where each
+comes from. The fuel is hydrogen in both (:data:`hsv_cosim.fmus.physics.scramjet.HYDROGEN`).
+
+* **AFRL cruiser** (seed 5.1.3, Figure 5.7, whose dimensions are not in the text): the flow path
+  of the cruiser's outer mold line, :mod:`.geometry.cruiser` (Bolender-Doman double-ramp inlet
+  6.2 deg and 10.2 deg, cowl lip 0.6 m below the second ramp across the 6 m width, nozzle exit
+  face 0.9 m high), thrust along the engine axis (parallel to the cowl: body x) through the
+  middle of the nozzle exit face.
+* **IC3X** (seed 5.2, 6.2.2.2): "a scramjet propulsion system is assumed to maintain the cruise
+  conditions, no flow path geometry is defined". The engine here is the cruiser's design
+  (combustor entry near Mach 2.9, about 650-700 K) on one 10 deg compression ramp, sized so
+  that it holds our rigid cruise trim, 1,027 N at Mach 6, 22.9 km, angle of attack 2.76 deg
+  (:data:`..ic3x_flight.TRIM_FULL`), at an equivalence ratio of 0.25, about 80 % of the one
+  that chokes its combustor there; thrust along the axis of symmetry, as the seed applies it
+  (6.2.2.2), so it has no moment about the centre of gravity.
+"""
+from __future__ import annotations
+
+import math
+
+from .geometry import cruiser
+from .geometry.ic3x import BODY_LENGTH
+from .ic3x_flight import IC3X_CG
+
+_D = math.radians
+
+#: name -> (value, why); shared by both engines unless an engine sets its own
+COMMON = {
+    "eta_c": (0.9, "combustion efficiency of (2.122); chosen, the seed gives none"),
+    "gamma": (1.4, "air as a calorically perfect gas, as the seed's 2.9.1 assumes"),
+    "nozzle_area_ratio": (3.0, "Ae/A3; the cruiser's nozzle exit face (0.9 m x 6 m) over its "
+                               "combustor (A_d x 0.6 m x 6 m); the IC3X takes the same"),
+    "d_thrust": ((1.0, 0.0, 0.0), "thrust along body x: the engine axis of both vehicles"),
+}
+
+CHOICES = {
+    "cruiser": {
+        "ramps": ((_D(cruiser.CHOICES["ramp1_angle"][0]), _D(cruiser.CHOICES["ramp2_angle"][0])),
+                  "the forebody ramps of builders/geometry/cruiser.py"),
+        "inlet_height": (cruiser.CHOICES["inlet_height"][0],
+                         "cowl lip 0.6 m below the second ramp (builders/geometry/cruiser.py)"),
+        "inlet_width": (cruiser.CHOICES["body_width"][0],
+                        "the full body width, 6 m (builders/geometry/cruiser.py)"),
+        "A_d": (0.5, "diffuser area ratio; chosen so that the combustor entry is near Mach 2.9 "
+                     "and 670 K at Mach 6, 26 km (the seed's Table 6.1 condition)"),
+    },
+    "ic3x": {
+        "ramps": ((_D(10.0),), "one compression ramp; chosen (the seed defines no flow path)"),
+        "inlet_height": (0.18, "chosen with the width: A1 = 0.036 m^2 gives 1,027 N at phi "
+                               "= 0.25 at the cruise trim (module notes)"),
+        "inlet_width": (0.2, "chosen: A1 is a third of the body's 0.10 m^2 frontal area"),
+        "A_d": (0.6, "diffuser area ratio; chosen: combustor entry near Mach 2.9, 650 K at "
+                     "Mach 6, 22.9 km, as the cruiser's"),
+    },
+}
+
+
+def _cruiser_thrust_point() -> tuple:
+    """The middle of the cruiser's nozzle exit face from the centre of gravity estimated by
+    :mod:`.geometry.cruiser` (its moment reference), body axes (x forward, z down)."""
+    P = cruiser.profile()
+    x_cg = P["x_cg"]
+    z_cg_up = 0.5 * (float(cruiser._z_low_main(x_cg, P)) + cruiser._z_up(x_cg, P))
+    z_exit_up = 0.5 * (P["z_c"] + P["z_n"])
+    return (-(P["x_e"] - x_cg), 0.0, -(z_exit_up - z_cg_up))
+
+
+def _thrust_points() -> dict:
+    """vehicle -> (thrust line point from the centre of gravity in body axes, why)."""
+    return {
+        "cruiser": (_cruiser_thrust_point(),
+                    "middle of the nozzle exit face, from the centre of gravity of "
+                    "builders/geometry/cruiser.py (its moment reference)"),
+        "ic3x": ((-BODY_LENGTH - IC3X_CG[0], 0.0, 0.0),
+                 "the base on the axis of symmetry, from the CG 2.09 m aft of the nose"),
+    }
+
+
+def engine(vehicle: str) -> dict:
+    """The ``ENGINE`` class attribute of ``vehicle``'s propulsion FMU: parameter name -> start
+    value (angles in rad, SI units), plus ``description``."""
+    if vehicle not in CHOICES:
+        raise KeyError(f"no engine for {vehicle!r}; known: {sorted(CHOICES)}")
+    values = {k: v for k, (v, _) in {**COMMON, **CHOICES[vehicle]}.items()}
+    values["r_thrust"] = _thrust_points()[vehicle][0]
+    values = {k: (tuple(float(x) for x in v) if isinstance(v, tuple) else float(v))
+              for k, v in values.items()}
+    values["description"] = (f"the {'AFRL ISR cruiser' if vehicle == 'cruiser' else 'IC3X'} "
+                             "scramjet (builders/propulsion_datasets.py)")
+    return values

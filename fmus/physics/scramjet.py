@@ -1,0 +1,479 @@
+"""One-dimensional scramjet with area ratios and Rayleigh heat addition (seed section 2.9.1).
+
+The flow path of seed Figure 2.11 (Bolender and Doman, the seed's ref. 27), station by station:
+
+* **inlet, station 1**: the freestream turned by the forebody ramps' oblique shocks (the first
+  ramp's deflection is its inclination to the body x axis plus the angle of attack, each later
+  ramp adds its own turn) and by the cowl's reflected shock, which turns the flow back parallel
+  to the engine axis (body x). Each shock is :func:`.gas_dynamics.shock_expansion_cp` (the weak
+  root of (2.23), (2.19)-(2.22)); a first ramp inclined away from the flow at a large negative
+  angle of attack gives a Prandtl-Meyer expansion there instead;
+* **diffuser, 1 -> 2**: isentropic, area ratio A_d = A2/A1, (2.121);
+* **combustor, 2 -> 3**: constant area, frictionless, heat addition at the fuel equivalence
+  ratio phi: the total-temperature ratio (2.122), the Rayleigh-line exit Mach number (2.123),
+  pressure (2.124) and temperature (2.125);
+* **nozzle, 3 -> e**: isentropic, area ratio A_n = Ae/A3, (2.121) again;
+* **thrust** along the engine axis from the momentum balance (2.126).
+
+States, not failures (every result is finite; the flags say which applies):
+
+* *unstarted*: a forebody or cowl shock is detached (the deflection exceeds theta_max at the
+  local Mach number), the flow behind a shock or an expansion is not supersonic, or the
+  diffuser's area ratio is below what the supersonic flow can pass isentropically (A_d A1/A*
+  < 1: the diffuser exit would have to be subsonic). The 1-D model has no solution then: the
+  stations from the failing one on are reported as 0, and thrust, air and fuel flow are 0
+  (an unstarted inlet spills its flow; the drag of the spillage is not modelled).
+* *choked*: the heat release of phi would drive the combustor exit below Mach 1 (the right side
+  of (2.123) above its value at M3 = 1). The heat addition is limited to the choking value: the
+  combustor exit is at M3 = 1 with the total temperature of thermal choking, T03* = T02 /
+  (T0/T0*)(M2), and the fuel flow is that of the choking equivalence ratio phi* of
+  :func:`choking_equivalence_ratio` (the fuel control burns no more than the duct can take:
+  the energy balance (2.122) holds at phi*). The nozzle expands from M = 1. Thrust, fuel flow
+  and every station are therefore continuous in phi and constant above phi*.
+
+Where this module departs from the seed's print (each is noted where it is used):
+
+1. (2.122): the numerator is printed ``1 + H_f eta_c f_st / (c_p T02)``; the equivalence ratio is
+   missing from it (without it the heat release would not depend on phi, which the seed's text
+   says it sets). Used: T03/T02 = (1 + H_f eta_c f_st phi / (c_p T02)) / (1 + f_st phi), the
+   energy balance of the burnt mixture (fuel enthalpy neglected), as Bolender and Doman write it.
+2. (2.125): printed ``T3 = M3^2/M2^2 (1 + gamma M2^2)^2 / (1 + gamma M1^2)^2``; the Rayleigh line
+   gives T3 = T2 (M3/M2)^2 ((1 + gamma M2^2)/(1 + gamma M3^2))^2 (the factor T2 and M3 in the
+   denominator were lost).
+3. (2.126): printed ``m_a [(1 + Phi) u_e + u_inf]``; the momentum theorem gives
+   m_a [(1 + f) u_e - u_inf] with the fuel-air ratio f = f_st phi (the seed's text itself calls
+   the factor the fuel-air ratio).
+
+The combustor gas is air as a calorically perfect gas (gamma, c_p = gamma R/(gamma - 1)), as the
+seed assumes; the fuel's mass enters the thrust (2.126) but not the Rayleigh line (2.123).
+Pure numpy, vectorised: every public function broadcasts its array inputs.
+"""
+from __future__ import annotations
+
+from typing import NamedTuple, Sequence
+
+import numpy as np
+
+from .atmosphere import M0, R_STAR
+from .gas_dynamics import DETACHED, GAMMA_AIR, SEPARATED, shock_expansion_cp
+
+__all__ = [
+    "R_AIR", "Fuel", "HYDROGEN", "Engine", "ScramjetState", "area_mach_ratio",
+    "supersonic_mach_from_area_ratio", "isentropic_duct", "rayleigh_parameter",
+    "choking_total_temperature_ratio", "combustor_total_temperature_ratio",
+    "choking_equivalence_ratio", "rayleigh_exit_mach", "inlet_conditions", "scramjet",
+]
+
+#: gas constant of air, J/(kg K): the 1976 U.S. Standard Atmosphere's R* / M0 (287.05)
+R_AIR = R_STAR / M0
+
+
+class Fuel(NamedTuple):
+    """A fuel's lower heating value H_f [J/kg] and stoichiometric fuel-to-air mass ratio f_st."""
+
+    name: str
+    heating_value: float
+    f_st: float
+
+
+# Hydrogen, from first principles with the numbers named:
+# * lower heating value: the enthalpy of formation of water vapour, -241.826 kJ/mol (CODATA Key
+#   Values for Thermodynamics, Cox, Wagman and Medvedev 1989; NIST-JANAF), per mole of H2,
+#   2.01588 g/mol (IUPAC standard atomic weights): 241.826 / 2.01588 = 119.96 MJ/kg, the value
+#   Heiser and Pratt, "Hypersonic Airbreathing Propulsion" (AIAA 1994), tabulate as h_PR;
+# * stoichiometric ratio: H2 + 1/2 O2 -> H2O, so 2.01588 / (0.5 * 31.9988) kg of H2 per kg of O2,
+#   times the oxygen mass fraction of air, 0.209476 * 31.9988 / 28.9644 = 0.231420 (the 1976
+#   U.S. Standard Atmosphere's composition, Table 3, and its M0): f_st = 0.029159 (Heiser and
+#   Pratt round it to 0.0291).
+_M_H2, _M_O2 = 2.01588, 31.9988
+_Y_O2 = 0.209476 * _M_O2 / M0
+HYDROGEN = Fuel("hydrogen", 241.826e3 / _M_H2 * 1e3, _Y_O2 * _M_H2 / (0.5 * _M_O2))
+
+
+class Engine(NamedTuple):
+    """Geometry and combustion data of one engine (SI units, angles in rad).
+
+    ``ramps``: the forebody ramps' inclinations to the body x axis, front to back (positive: the
+    ramp faces down into the flow); ``inlet_area``: A1, the flow area at station 1 behind the
+    cowl shock; ``diffuser_area_ratio``: A_d = A2/A1 (<= 1, a contraction); ``nozzle_area_ratio``:
+    A_n = Ae/A3 (>= 1); ``combustion_efficiency``: eta_c of (2.122)."""
+
+    ramps: tuple
+    inlet_area: float
+    diffuser_area_ratio: float
+    nozzle_area_ratio: float
+    combustion_efficiency: float
+    fuel: Fuel = HYDROGEN
+    gamma: float = GAMMA_AIR
+    gas_constant: float = R_AIR
+
+
+def _finite(x, name: str) -> np.ndarray:
+    arr = np.asarray(x, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite; got {arr.ravel()[~np.isfinite(arr.ravel())][0]!r}")
+    return arr
+
+
+def _at_least(x, name: str, lo: float, strict: bool = False) -> np.ndarray:
+    arr = _finite(x, name)
+    bad = arr <= lo if strict else arr < lo
+    if np.any(bad):
+        rel = ">" if strict else ">="
+        raise ValueError(f"{name} must be {rel} {lo!r}; got {arr.ravel()[bad.ravel()][0]!r}")
+    return arr
+
+
+def _gamma(gamma) -> np.ndarray:
+    return _at_least(gamma, "gamma", 1.0, strict=True)
+
+
+# ---------------------------------------------------------------------------- isentropic ducts
+
+
+def _area_ratio_kernel(m, g):
+    """A/A* at Mach ``m`` (> 0)."""
+    e = 0.5 * (g + 1.0) / (g - 1.0)
+    return ((2.0 + (g - 1.0) * m * m) / (g + 1.0)) ** e / m
+
+
+def area_mach_ratio(mach, gamma=GAMMA_AIR):
+    """Isentropic area ratio A/A* = (1/M) [2/(gamma+1) (1 + (gamma-1)/2 M^2)]^((gamma+1)/(2(gamma-1))).
+
+    (2.121) is this relation written between two stations: (A2/A*)^2 = A_d^2 (A1/A*)^2.
+    """
+    return _area_ratio_kernel(_at_least(mach, "mach", 0.0, strict=True), _gamma(gamma))
+
+
+def _supersonic_mach_kernel(ratio, g, tol=1e-15, max_iter=60):
+    """Supersonic root M >= 1 of A/A*(M) = ``ratio`` >= 1: safeguarded Newton on ln(A/A*).
+
+    d ln(A/A*)/dM = (M^2 - 1) / (M (1 + (gamma-1)/2 M^2)); the bracket [lo, hi] starts at
+    [1, the hypersonic asymptote doubled until it is above the root] and a Newton step that
+    leaves it is replaced by bisection, so every element converges (near M = 1 the root is
+    ill-conditioned, A/A* - 1 ~ (M-1)^2: M is then good to the square root of round-off)."""
+    e = 0.5 * (g + 1.0) / (g - 1.0)
+    target = np.log(ratio)
+    # large-M asymptote A/A* ~ ((g-1)/(g+1))^e M^(2e-1): an upper start for the bracket
+    hi = np.maximum((ratio * ((g + 1.0) / (g - 1.0)) ** e) ** (1.0 / (2.0 * e - 1.0)), 1.5)
+    for _ in range(64):
+        low = np.log(_area_ratio_kernel(hi, g)) < target
+        if not np.any(low):
+            break
+        hi = np.where(low, 2.0 * hi, hi)
+    lo = np.ones_like(hi)
+    m = hi.copy()
+    for _ in range(max_iter):
+        f = np.log(_area_ratio_kernel(m, g)) - target
+        lo = np.where(f < 0.0, m, lo)
+        hi = np.where(f > 0.0, m, hi)
+        df = (m * m - 1.0) / (m * (1.0 + 0.5 * (g - 1.0) * m * m))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = m - f / df
+        inside = np.isfinite(newton) & (newton > lo) & (newton < hi)
+        m_new = np.where(inside, newton, 0.5 * (lo + hi))
+        done = np.abs(m_new - m) <= tol * m_new
+        m = m_new
+        if np.all(done | (hi - lo <= tol * hi)):
+            break
+    return np.where(ratio <= 1.0, 1.0, m)
+
+
+def supersonic_mach_from_area_ratio(ratio, gamma=GAMMA_AIR):
+    """The supersonic Mach number M >= 1 whose A/A* is ``ratio`` (>= 1), the inverse used to
+    solve (2.121) for the diffuser exit and the nozzle exit."""
+    r = _at_least(ratio, "ratio", 1.0)
+    g = _gamma(gamma)
+    shape = np.broadcast_shapes(r.shape, g.shape)
+    return _supersonic_mach_kernel(np.broadcast_to(r, shape).astype(float),
+                                   np.broadcast_to(g, shape))
+
+
+def _isentropic_duct_kernel(m_in, area_ratio, g):
+    ratio = area_ratio * _area_ratio_kernel(m_in, g)
+    ok = ratio >= 1.0
+    return _supersonic_mach_kernel(np.maximum(ratio, 1.0), g), ok
+
+
+def isentropic_duct(mach_in, area_ratio, gamma=GAMMA_AIR):
+    """Exit Mach number of a supersonic isentropic duct of exit-to-entry area ratio
+    ``area_ratio``, (2.121): the supersonic root of
+
+        [1 + (gamma-1)/2 M2^2]^((gamma+1)/(gamma-1)) / M2^2
+            = A_d^2 [1 + (gamma-1)/2 M1^2]^((gamma+1)/(gamma-1)) / M1^2            (2.121)
+
+    Returns ``(mach_out, ok)``; ``ok`` is False where A_d A1/A* < 1 (no supersonic isentropic
+    flow passes: the duct would choke), and ``mach_out`` is 1 there.
+    """
+    m = _at_least(mach_in, "mach_in", 1.0)
+    a = _at_least(area_ratio, "area_ratio", 0.0, strict=True)
+    g = _gamma(gamma)
+    shape = np.broadcast_shapes(m.shape, a.shape, g.shape)
+    return _isentropic_duct_kernel(*(np.broadcast_to(x, shape) for x in (m, a, g)))
+
+
+def _static_ratios(m_from, m_to, g):
+    """(T_to/T_from, p_to/p_from) along one isentrope (the station ratios (2.32)-(2.34))."""
+    t = (1.0 + 0.5 * (g - 1.0) * m_from * m_from) / (1.0 + 0.5 * (g - 1.0) * m_to * m_to)
+    return t, t ** (g / (g - 1.0))
+
+
+# ---------------------------------------------------------------------------- Rayleigh combustor
+
+
+def _rayleigh_kernel(m, g):
+    m2 = m * m
+    return m2 * (1.0 + 0.5 * (g - 1.0) * m2) / (1.0 + g * m2) ** 2
+
+
+def rayleigh_parameter(mach, gamma=GAMMA_AIR):
+    """The Rayleigh-line function of (2.123), R(M) = M^2 (1 + (gamma-1)/2 M^2) / (gamma M^2 + 1)^2.
+
+    R(M) = (T0/T0*)(M) / (2 (gamma + 1)) in terms of the Rayleigh total-temperature ratio; its
+    maximum, 1 / (2 (gamma + 1)), is at M = 1 (thermal choking)."""
+    return _rayleigh_kernel(_at_least(mach, "mach", 0.0), _gamma(gamma))
+
+
+def choking_total_temperature_ratio(mach, gamma=GAMMA_AIR):
+    """T03*/T02: the total-temperature ratio across a constant-area combustor with entry Mach
+    number ``mach`` that brings its exit to M = 1, 1 / (2 (gamma + 1) R(M))."""
+    g = _gamma(gamma)
+    return 1.0 / (2.0 * (g + 1.0) * rayleigh_parameter(mach, g))
+
+
+def _t0_ratio_kernel(T02, phi, heating_value, f_st, eta_c, cp):
+    return (1.0 + heating_value * eta_c * f_st * phi / (cp * T02)) / (1.0 + f_st * phi)
+
+
+def combustor_total_temperature_ratio(T02, phi, fuel: Fuel = HYDROGEN, eta_c=1.0,
+                                      cp=GAMMA_AIR * R_AIR / (GAMMA_AIR - 1.0)):
+    """T03/T02 of burning fuel at equivalence ratio ``phi`` in air of total temperature ``T02``,
+    (2.122) with phi in the numerator (the seed's print drops it, see the module notes):
+
+        T03/T02 = (1 + H_f eta_c f_st phi / (c_p T02)) / (1 + f_st phi)                (2.122)
+    """
+    return _t0_ratio_kernel(_at_least(T02, "T02", 0.0, strict=True), _at_least(phi, "phi", 0.0),
+                            fuel.heating_value, fuel.f_st, _at_least(eta_c, "eta_c", 0.0),
+                            _at_least(cp, "cp", 0.0, strict=True))
+
+
+def _choking_phi_kernel(T02, m2, heating_value, f_st, eta_c, cp, g):
+    r_star = 1.0 / (2.0 * (g + 1.0) * _rayleigh_kernel(m2, g))
+    a = heating_value * eta_c * f_st / (cp * T02)
+    den = a - r_star * f_st
+    with np.errstate(divide="ignore"):
+        return np.where(den > 0.0, (r_star - 1.0) / np.where(den > 0.0, den, 1.0), np.inf)
+
+
+def choking_equivalence_ratio(T02, mach2, fuel: Fuel = HYDROGEN, eta_c=1.0, gamma=GAMMA_AIR,
+                              gas_constant=R_AIR):
+    """The equivalence ratio whose heat release (2.122) equals the choking value T03*/T02 at the
+    combustor entry Mach number ``mach2``: phi* = (r* - 1) / (a - r* f_st) with r* = T03*/T02 and
+    a = H_f eta_c f_st / (c_p T02); ``inf`` where no equivalence ratio chokes the combustor."""
+    g = _gamma(gamma)
+    cp = g * gas_constant / (g - 1.0)
+    return _choking_phi_kernel(_at_least(T02, "T02", 0.0, strict=True),
+                               _at_least(mach2, "mach2", 1.0), fuel.heating_value, fuel.f_st,
+                               _at_least(eta_c, "eta_c", 0.0), cp, g)
+
+
+def _rayleigh_exit_kernel(m2, dT0_over_T2, g):
+    """Supersonic root of (2.123) and the choked mask; M3 = 1 where the heat chokes the duct."""
+    k = 0.5 * (g - 1.0)
+    target = _rayleigh_kernel(m2, g) + m2 * m2 / (g * m2 * m2 + 1.0) ** 2 * dT0_over_T2
+    r_star = 1.0 / (2.0 * (g + 1.0))
+    choked = target >= r_star
+    R = np.minimum(target, r_star)
+    # (R g^2 - k) x^2 + (2 R g - 1) x + R = 0 in x = M^2; discriminant 1 - 2 R (g + 1); the
+    # supersonic root is the larger one (R g^2 - k > 0 on the supersonic branch)
+    disc = np.sqrt(np.maximum(1.0 - 2.0 * R * (g + 1.0), 0.0))
+    a = R * g * g - k
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = np.where(a > 0.0, (1.0 - 2.0 * R * g + disc) / (2.0 * a), m2 * m2)
+    x = np.clip(np.where(np.isfinite(x), x, m2 * m2), 1.0, m2 * m2)
+    for _ in range(3):  # Newton on R(x) = target: the closed form loses digits as a -> 0
+        num = x * (1.0 + k * x)
+        den = (1.0 + g * x) ** 2
+        f = num / den - R
+        df = ((1.0 + 2.0 * k * x) * (1.0 + g * x) - 2.0 * g * num) / ((1.0 + g * x) * den)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(df < 0.0, f / df, 0.0)
+        x = np.clip(x - step, 1.0, m2 * m2)
+    return np.where(choked, 1.0, np.sqrt(x)), choked
+
+
+def rayleigh_exit_mach(mach2, dT0_over_T2, gamma=GAMMA_AIR):
+    """Combustor exit Mach number from the Rayleigh line, (2.123):
+
+        M3^2 (1 + (g-1)/2 M3^2) / (g M3^2 + 1)^2
+            = M2^2 (1 + (g-1)/2 M2^2) / (g M2^2 + 1)^2 + M2^2 / (g M2^2 + 1)^2 (T03 - T02)/T2
+
+    for a supersonic entry ``mach2`` and heat addition ``dT0_over_T2`` = (T03 - T02)/T2 >= 0.
+    Closed form (the relation is a quadratic in M3^2), polished by Newton steps. Returns
+    ``(mach3, choked)``: where the right side reaches R(1) = 1/(2 (gamma+1)) the flow is
+    thermally choked and ``mach3`` is 1 (the heat that can be added is limited to that value).
+    """
+    m = _at_least(mach2, "mach2", 1.0)
+    q = _at_least(dT0_over_T2, "dT0_over_T2", 0.0)
+    g = _gamma(gamma)
+    shape = np.broadcast_shapes(m.shape, q.shape, g.shape)
+    return _rayleigh_exit_kernel(*(np.broadcast_to(x, shape) for x in (m, q, g)))
+
+
+def _rayleigh_static_ratios(m2, m3, g):
+    """(p3/p2, T3/T2) on the Rayleigh line, (2.124) and (2.125) (the latter as corrected in the
+    module notes)."""
+    p32 = (1.0 + g * m2 * m2) / (1.0 + g * m3 * m3)  # (2.124)
+    return p32, (m3 * m3) / (m2 * m2) * p32 * p32      # (2.125)
+
+
+# ---------------------------------------------------------------------------- inlet
+
+
+class InletConditions(NamedTuple):
+    """Station 1 behind the forebody ramp shocks and the cowl shock, ratios to the freestream."""
+
+    mach: np.ndarray
+    p_ratio: np.ndarray
+    T_ratio: np.ndarray
+    started: np.ndarray  #: False: a shock detached or the flow became subsonic
+
+
+def inlet_conditions(mach, alpha, ramps: Sequence[float], gamma=GAMMA_AIR) -> InletConditions:
+    """Station 1: the freestream at Mach ``mach`` and angle of attack ``alpha`` turned by each
+    ramp's oblique shock (deflections ramps[0] + alpha, ramps[1] - ramps[0], ...) and by the
+    cowl's reflected shock back to the engine axis (deflection ramps[-1]), each through
+    :func:`.gas_dynamics.shock_expansion_cp`. Not started where a shock detaches (DETACHED),
+    the first ramp's expansion separates (SEPARATED), a turn exceeds a right angle or the flow
+    behind a turn is not supersonic; the ratios are 0 there."""
+    m = _at_least(mach, "mach", 1.0)
+    al = _finite(alpha, "alpha")
+    if np.any(np.abs(al) > 0.5 * np.pi):
+        raise ValueError(f"alpha must lie in [-pi/2, pi/2] rad; got {al!r}")
+    ramps = [float(r) for r in _finite(np.asarray(ramps, dtype=float).ravel(), "ramps")]
+    if not ramps:
+        raise ValueError("an inlet needs at least one ramp")
+    g = _gamma(gamma)
+    shape = np.broadcast_shapes(m.shape, al.shape, g.shape)
+    m = np.broadcast_to(m, shape).astype(float)
+    turns = [ramps[0] + np.broadcast_to(al, shape)]
+    turns += [np.full(shape, b - a) for a, b in zip(ramps[:-1], ramps[1:])]
+    turns.append(np.full(shape, ramps[-1]))
+    p = np.ones(shape)
+    t = np.ones(shape)
+    ok = np.ones(shape, dtype=bool)
+    for turn in turns:
+        ok &= np.abs(turn) <= 0.5 * np.pi  # the flow cannot turn by more than a right angle
+        flow = shock_expansion_cp(np.where(ok, m, 2.0), np.clip(turn, -0.5 * np.pi, 0.5 * np.pi),
+                                  np.broadcast_to(g, shape))
+        ok &= (flow.regime != DETACHED) & (flow.regime != SEPARATED) & (flow.mach > 1.0)
+        p = np.where(ok, p * flow.p_ratio, 0.0)
+        t = np.where(ok, t * flow.T_ratio, 0.0)
+        m = np.where(ok, flow.mach, 1.0)
+    return InletConditions(np.where(ok, m, 0.0), p, t, ok)
+
+
+# ---------------------------------------------------------------------------- the engine
+
+
+class ScramjetState(NamedTuple):
+    """The engine at one flight condition; per station Mach number, static pressure [Pa] and
+    temperature [K] (0 at stations an unstarted engine does not reach)."""
+
+    thrust: np.ndarray        #: F^P along the engine axis, N (2.126); 0 when unstarted
+    m_air: np.ndarray         #: air mass flow through station 1, kg/s
+    m_fuel: np.ndarray        #: fuel mass flow f_st min(phi, phi_choke) m_air, kg/s
+    mach: np.ndarray          #: (4, ...) stations 1 (inlet), 2 (diffuser exit), 3 (combustor
+    p: np.ndarray             #:   exit), e (nozzle exit)
+    T: np.ndarray
+    T0: np.ndarray            #: (2, ...) total temperature at the combustor entry and exit, K
+    u_exit: np.ndarray        #: nozzle exit velocity, m/s
+    exit_area: np.ndarray     #: Ae = A_n A_d A1, m^2
+    phi_choke: np.ndarray     #: the equivalence ratio that chokes the combustor (inf: none)
+    started: np.ndarray       #: bool
+    choked: np.ndarray        #: bool: the heat addition was limited to the choking value
+
+
+def scramjet(engine: Engine, mach, p_inf, T_inf, alpha, phi,
+             diffuser_area_ratio=None) -> ScramjetState:
+    """Thrust and station states of ``engine`` at Mach ``mach``, freestream pressure ``p_inf``
+    [Pa] and temperature ``T_inf`` [K], angle of attack ``alpha`` [rad] and fuel equivalence
+    ratio ``phi`` (the engine's diffuser area ratio unless ``diffuser_area_ratio`` is given).
+
+    Stations (module notes): inlet conditions behind the ramp and cowl shocks; isentropic
+    diffuser (2.121); Rayleigh heat addition (2.122)-(2.125), limited to the choking value;
+    isentropic nozzle (2.121); thrust (2.126),
+
+        F^P = m_a [(1 + f_st phi) u_e - u_inf] + (p_e - p_inf) A_e - (p_1 - p_inf) A_1   (2.126)
+
+    with m_a = rho_1 u_1 A_1. Bad input (NaN, subsonic Mach, non-positive pressure or
+    temperature, negative phi, |alpha| > pi/2, an area ratio out of range) raises ValueError
+    naming it; unstart and choking are states (see :class:`ScramjetState`).
+    ``engine.ramps`` are the ramps' inclinations (see :class:`Engine`).
+    """
+    g = float(_gamma(engine.gamma))
+    R = float(_at_least(engine.gas_constant, "gas_constant", 0.0, strict=True))
+    cp = g * R / (g - 1.0)
+    fuel = engine.fuel
+    a1 = float(_at_least(engine.inlet_area, "inlet_area", 0.0, strict=True))
+    a_n = float(_at_least(engine.nozzle_area_ratio, "nozzle_area_ratio", 1.0))
+    eta = float(_at_least(engine.combustion_efficiency, "combustion_efficiency", 0.0))
+    if eta > 1.0:
+        raise ValueError(f"combustion_efficiency must be <= 1; got {eta!r}")
+    a_d = _at_least(engine.diffuser_area_ratio if diffuser_area_ratio is None
+                    else diffuser_area_ratio, "diffuser_area_ratio", 0.0, strict=True)
+    if np.any(a_d > 1.0):
+        raise ValueError(f"diffuser_area_ratio must be <= 1 (a contraction); got {a_d!r}")
+    p_inf = _at_least(p_inf, "p_inf", 0.0)  # 0: a vacuum, no flow and no thrust
+    T_inf = _at_least(T_inf, "T_inf", 0.0, strict=True)
+    phi = _at_least(phi, "phi", 0.0)
+    inlet = inlet_conditions(mach, alpha, engine.ramps, g)
+    shape = np.broadcast_shapes(inlet.mach.shape, p_inf.shape, T_inf.shape, phi.shape, a_d.shape)
+    m_inf, p_inf, T_inf, phi, a_d = (np.broadcast_to(x, shape) for x in
+                                     (np.asarray(mach, dtype=float), p_inf, T_inf, phi, a_d))
+    m1 = np.broadcast_to(inlet.mach, shape)
+    ok = np.broadcast_to(inlet.started, shape).copy()
+    p1 = inlet.p_ratio * p_inf
+    T1 = inlet.T_ratio * T_inf
+    m1s = np.where(ok, m1, 2.0)                        # a harmless stand-in where unstarted
+    T1s = np.where(ok, T1, T_inf)
+    # diffuser (2.121)
+    m2, passes = _isentropic_duct_kernel(m1s, a_d, g)
+    ok &= passes
+    t21, p21 = _static_ratios(m1s, m2, g)
+    T2, p2 = T1s * t21, p1 * p21
+    T02 = T1s * (1.0 + 0.5 * (g - 1.0) * m1s * m1s)    # adiabatic shocks and diffuser
+    # combustor (2.122)-(2.125), the fuel burnt limited to the choking equivalence ratio
+    phi_star = _choking_phi_kernel(T02, m2, fuel.heating_value, fuel.f_st, eta, cp, g)
+    choked = phi >= phi_star
+    phi_burnt = np.minimum(phi, phi_star)
+    t0_ratio = _t0_ratio_kernel(T02, phi_burnt, fuel.heating_value, fuel.f_st, eta, cp)  # (2.122)
+    t0_star = 1.0 / (2.0 * (g + 1.0) * _rayleigh_kernel(m2, g))
+    t0_ratio = np.where(choked, t0_star, t0_ratio)  # exactly the choking value (round-off)
+    m3, _ = _rayleigh_exit_kernel(m2, (t0_ratio - 1.0) * T02 / T2, g)              # (2.123)
+    m3 = np.where(choked, 1.0, m3)
+    T03 = T02 * t0_ratio
+    p32, t32 = _rayleigh_static_ratios(m2, m3, g)                                 # (2.124)-(2.125)
+    p3, T3 = p2 * p32, T2 * t32
+    # nozzle (2.121)
+    me, _ = _isentropic_duct_kernel(m3, np.full(shape, a_n), g)
+    te3, pe3 = _static_ratios(m3, me, g)
+    Te, pe = T3 * te3, p3 * pe3
+    # thrust (2.126)
+    rho1 = p1 / (R * T1s)
+    m_air = rho1 * m1s * np.sqrt(g * R * T1s) * a1
+    u_e = me * np.sqrt(g * R * Te)
+    u_inf = m_inf * np.sqrt(g * R * T_inf)
+    f = fuel.f_st * phi_burnt
+    a_e = a_n * a_d * a1
+    thrust = m_air * ((1.0 + f) * u_e - u_inf) + (pe - p_inf) * a_e - (p1 - p_inf) * a1
+    zero = np.zeros(shape)
+    keep = lambda x: np.where(ok, x, zero)  # noqa: E731  (0 where the engine is unstarted)
+    mach_st = np.stack([np.where(np.broadcast_to(inlet.started, shape), m1, 0.0),
+                        keep(m2), keep(m3), keep(me)])
+    p_st = np.stack([p1, keep(p2), keep(p3), keep(pe)])
+    T_st = np.stack([T1, keep(T2), keep(T3), keep(Te)])
+    return ScramjetState(keep(thrust), keep(m_air), keep(f * m_air), mach_st, p_st, T_st,
+                         np.stack([keep(T02), keep(T03)]), keep(u_e),
+                         np.broadcast_to(a_e, shape).copy(), np.where(ok, phi_star, 0.0),
+                         ok, ok & choked)

@@ -1,0 +1,161 @@
+"""Propulsion FMU: a one-dimensional scramjet (DESIGN section 5, seed 2.9.1).
+
+A thin FMI shell over :func:`..physics.scramjet.scramjet`. The inputs ``Mach``, ``p_inf``,
+``T_inf`` and ``alpha`` have the names of the 6-DOF body's outputs and connect to them one to
+one; ``phi`` is the fuel equivalence ratio and ``A_d`` the diffuser area ratio (the seed's two
+thrust controls). The engine (ramps, inlet size, nozzle area ratio, combustion efficiency,
+thrust line) is the class attribute ``ENGINE`` the catalog sets per vehicle
+(builders/propulsion_datasets.py): the start values of the parameters of the same names. The
+fuel is hydrogen (:data:`..physics.scramjet.HYDROGEN`, the seed names hydrogen or kerosene).
+
+The thrust F^P (2.126) acts along the unit vector ``d_thrust`` through the point ``r_thrust``
+(body axes, from the centre of gravity): the outputs ``F`` and ``M = r_thrust x F`` are the load
+about the centre of gravity, so they connect to a 6-DOF load port whose application point is 0.
+Unstart and thermal choking are states, reported by the 0/1 outputs ``started`` and ``choked``
+(thrust 0 when unstarted; heat addition limited to the choking value when choked), never NaN.
+All outputs are algebraic in the inputs (computed when read after the inputs changed); each
+declares the inputs it depends on.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..physics import scramjet as sj
+from .base import FmuInputError, HsvSlave
+
+MACH_MAX = 20.0   # the top of the air-breathing hypersonic range; the inlet model's envelope
+P_MAX = 2.0e5     # Pa, twice sea-level pressure
+T_MIN, T_MAX = 1.0, 3000.0  # K
+PHI_MAX = 1.0     # stoichiometric: (2.122) burns all the fuel, which a rich mixture cannot
+PHI_CHOKE_CAP = 1.0e3  # phi_choke reported when no equivalence ratio chokes (a fuel without heat)
+RAMP_MAX = 0.25 * np.pi  # rad: steeper ramps detach every shock (theta_max < 45.6 deg, gamma 1.4)
+# Start values of the flight inputs: Mach 6 at 22.9 km (the IC3X cruise, 1976 atmosphere)
+_MACH0, _P0, _T0, _ALPHA0 = 6.0, 3520.85, 219.47, 0.0482
+# station outputs: (suffix, station name)
+STATIONS = [("1", "inlet (behind the ramp and cowl shocks)"), ("2", "diffuser exit"),
+            ("3", "combustor exit"), ("e", "nozzle exit")]
+
+
+class Scramjet(HsvSlave):
+    """Thrust, its moment, mass flows and station states of a 1-D scramjet."""
+
+    ENGINE: dict = {}  # set by the catalog for each vehicle (builders/propulsion_datasets.py)
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        eng = type(self).ENGINE
+        if not eng:
+            raise FmuInputError(f"{type(self).__name__} was built without an ENGINE")
+        real, vec = self.real, self.real_vector
+        # --- parameters: the engine
+        self.k_ramps = np.array([real(
+            f"ramp[{i + 1}]", "parameter", angle, unit="rad", display_unit="deg", min=0.0,
+            max=RAMP_MAX, description=f"Inclination of forebody ramp {i + 1} (front to back) to "
+                                      "the body x axis, facing down into the flow")
+            for i, angle in enumerate(eng["ramps"])], dtype=np.intp)
+        par = lambda name, unit, lo, hi, d: real(  # noqa: E731
+            name, "parameter", eng[name], unit=unit, min=lo, max=hi, description=d)
+        # the inlet area A1 as height x width (a 2-D inlet; builders/units.py has no m2)
+        self.k_h1 = par("inlet_height", "m", 1e-3, 1e2,
+                        "Height of the flow at the inlet, station 1, behind the cowl shock")
+        self.k_w1 = par("inlet_width", "m", 1e-3, 1e2, "Width of the inlet (A1 = height x width)")
+        self.k_An = par("nozzle_area_ratio", "1", 1.0, 1e3,
+                        "Nozzle exit over combustor area A_n = Ae/A3 (2.121)")
+        self.k_eta = par("eta_c", "1", 0.0, 1.0, "Combustion efficiency of (2.122)")
+        self.k_gamma = par("gamma", "1", 1.01, 1.67, "Ratio of specific heats of the air")
+        self.k_r = vec("r_thrust", 3, "parameter", eng["r_thrust"], unit="m", min=-1e3, max=1e3,
+                       description="A point on the thrust line, body axes from the centre of "
+                                   "gravity")
+        self.k_d = vec("d_thrust", 3, "parameter", eng["d_thrust"], unit="1", min=-1.0, max=1.0,
+                       description="Direction of the thrust, body axes (normalised by the FMU)")
+        # --- inputs
+        self.k_mach = real("Mach", "input", _MACH0, min=1.0, max=MACH_MAX,
+                           description="Freestream Mach number (the 6-DOF body's Mach; "
+                                       "supersonic: a scramjet needs M >= 1)")
+        self.k_p = real("p_inf", "input", _P0, unit="Pa", min=0.0, max=P_MAX,
+                        description="Freestream static pressure (the 6-DOF body's p_inf)")
+        self.k_T = real("T_inf", "input", _T0, unit="K", min=T_MIN, max=T_MAX,
+                        description="Freestream static temperature (the 6-DOF body's T_inf)")
+        self.k_alpha = real("alpha", "input", _ALPHA0, unit="rad", display_unit="deg",
+                            min=-np.pi / 2, max=np.pi / 2,
+                            description="Angle of attack (the 6-DOF body's alpha)")
+        self.k_phi = real("phi", "input", 0.0, min=0.0, max=PHI_MAX,
+                          description="Fuel equivalence ratio (0: fuel off, 1: stoichiometric)")
+        self.k_Ad = real("A_d", "input", eng["A_d"], min=0.05, max=1.0,
+                         description="Diffuser area ratio A2/A1 (2.121)")
+        # --- outputs, each with the inputs it depends on
+        nm = self.real_names
+        flight = [nm[k] for k in (self.k_mach, self.k_p, self.k_T, self.k_alpha)]
+        duct = flight + [nm[self.k_Ad]]
+        every = duct + [nm[self.k_phi]]
+        out = lambda name, unit, deps, d, **kw: real(  # noqa: E731
+            name, "output", unit=unit, depends_on=deps, description=d, **kw)
+        self.o_F = vec("F", 3, "output", unit="N", depends_on=every,
+                       description="Thrust force, body axes")
+        self.o_M = vec("M", 3, "output", unit="N.m", depends_on=every,
+                       description="Moment of the thrust about the centre of gravity "
+                                   "(r_thrust x F), body axes")
+        self.o_thrust = out("thrust", "N", every, "Thrust along d_thrust, F^P of (2.126) (0 "
+                                                  "when unstarted; negative: net drag)")
+        self.o_mair = out("m_air", "kg/s", duct, "Air mass flow through the engine")
+        self.o_mfuel = out("m_fuel", "kg/s", every, "Hydrogen mass flow burnt, f_st min(phi, "
+                                                    "phi_choke) m_air")
+        self.o_station = {}
+        for s, where in STATIONS:
+            deps = flight if s == "1" else duct if s == "2" else every
+            self.o_station[s] = [
+                out(f"Mach_{s}", "1", deps, f"Mach number at station {s}, {where} (0: not "
+                                            "reached, unstarted)"),
+                out(f"p_{s}", "Pa", deps, f"Static pressure at station {s}, {where}"),
+                out(f"T_{s}", "K", deps, f"Static temperature at station {s}, {where}")]
+        self.o_T0 = [out("T0_2", "K", duct, "Total temperature at the combustor entry"),
+                     out("T0_3", "K", every, "Total temperature at the combustor exit")]
+        self.o_ue = out("u_e", "m/s", every, "Velocity at the nozzle exit")
+        self.o_phistar = out("phi_choke", "1", duct,
+                             "Equivalence ratio that thermally chokes the combustor at this "
+                             f"flight condition (0 when unstarted, {PHI_CHOKE_CAP:g} when none "
+                             "does)")
+        self.o_started = out("started", "1", duct, "1: the inlet and diffuser are started "
+                                                   "(supersonic throughout); 0: unstarted")
+        self.o_choked = out("choked", "1", every, "1: the combustor is thermally choked (phi >= "
+                                                  "phi_choke, heat addition limited to it)")
+        self.freeze_interface()
+
+    # ---------------------------------------------------------------- FMI
+    def _engine(self) -> sj.Engine:
+        r = self.r
+        return sj.Engine(tuple(r[self.k_ramps].tolist()), float(r[self.k_h1] * r[self.k_w1]),
+                         float(r[self.k_Ad]), float(r[self.k_An]), float(r[self.k_eta]),
+                         sj.HYDROGEN, float(r[self.k_gamma]))
+
+    def _direction(self) -> np.ndarray:
+        d = self.r[self.k_d]
+        norm = float(np.linalg.norm(d))
+        if not norm > 1e-9:
+            raise FmuInputError(f"d_thrust = {d.tolist()} is not a direction (its length "
+                                f"{norm!r} is below 1e-9)")
+        return d / norm
+
+    def initialize(self):
+        self._direction()
+        self.refresh_outputs()
+
+    def do_step(self, current_time, step_size):
+        return True  # no state: the outputs are algebraic and computed when read
+
+    def refresh_outputs(self):
+        r = self.r
+        try:
+            s = sj.scramjet(self._engine(), float(r[self.k_mach]), float(r[self.k_p]),
+                            float(r[self.k_T]), float(r[self.k_alpha]), float(r[self.k_phi]))
+        except ValueError as e:
+            raise FmuInputError(f"scramjet: {e}; caused by input {self.suspects()}") from None
+        F = float(s.thrust) * self._direction()
+        r[self.o_F] = F
+        r[self.o_M] = np.cross(r[self.k_r], F)
+        r[self.o_thrust], r[self.o_mair], r[self.o_mfuel] = s.thrust, s.m_air, s.m_fuel
+        for j, (name, _) in enumerate(STATIONS):
+            r[self.o_station[name]] = (s.mach[j], s.p[j], s.T[j])
+        r[self.o_T0] = s.T0
+        r[self.o_ue], r[self.o_phistar] = s.u_exit, min(float(s.phi_choke), PHI_CHOKE_CAP)
+        r[self.o_started], r[self.o_choked] = float(s.started), float(s.choked)
