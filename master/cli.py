@@ -76,6 +76,11 @@ def _cmd_run(args) -> int:
     for w in summary["warnings"]:
         print(f"warning: {w}")
     print(f"results: {summary['results']}")
+    if summary["expectations"]:
+        from .expectations import EXIT_FAILED, failed, table
+        print(f"\nexpectations ({summary['junit']}):\n{table(summary['expectations'])}")
+        if failed(summary["expectations"]):
+            return EXIT_FAILED
     return 0
 
 

@@ -40,6 +40,11 @@ interpolation = "linear"           # or "hold"
 
 [output]
 variables = ["mass1.x", "mass2.x"] # default: every Real output
+
+[[expect]]                         # what the run must show (master.expectations)
+variable = "mass1.x"
+within = [-1.0, 1.0]
+reason = "the energy of the initial displacement bounds the amplitude"
 ```
 Every error names the scenario file and the key.
 """
@@ -49,6 +54,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from . import expectations as expect
 from . import ssp
 from .checkpoint import read_checkpoint
 from .interrupt import interrupt_guard
@@ -72,10 +78,11 @@ class Scenario:
     initial: dict = field(default_factory=dict)
     inputs: dict = field(default_factory=dict)
     outputs: list[str] | None = None
+    expectations: list = field(default_factory=list)   # master.expectations.Expectation
 
 
 _TOP = {"system", "fmu_dirs", "results", "experiment", "plan", "initial", "inputs", "output",
-        "description"}
+        "description", "expect"}
 
 
 def _results(path: Path, given: str | None) -> Path:
@@ -126,7 +133,15 @@ def load_scenario(path, fmu_dirs=()) -> Scenario:
         initial=dict(data.get("initial", {})),
         inputs=dict(data.get("inputs", {})),
         outputs=out.get("variables"),
+        expectations=_expectations(path, data.get("expect", [])),
     )
+
+
+def _expectations(path: Path, tables) -> list:
+    try:
+        return expect.expectations_from_toml(tables, path)
+    except expect.ExpectationError as e:
+        raise ScenarioError(str(e)) from None
 
 
 def _split(path: Path, key: str, what: str) -> tuple[str, str]:
@@ -187,7 +202,7 @@ def build(scenario: Scenario, results: Path | None = None, progress: bool = Fals
     try:
         sim = Simulation.from_system(system, plan, fmu_dirs=scenario.fmu_dirs,
                                      experiment=experiment, start_values=initial,
-                                     schedules=schedules, outputs=scenario.outputs,
+                                     schedules=schedules, outputs=_recorded(scenario),
                                      results=results or scenario.results, progress=progress)
     except StartValueError as e:
         raise ScenarioError(f"{scenario.path}: [initial] {e}") from None
@@ -203,6 +218,29 @@ def build(scenario: Scenario, results: Path | None = None, progress: bool = Fals
     return sim
 
 
+def _recorded(scenario: Scenario) -> list[str] | None:
+    """The variables to record: the scenario's, and those its expectations read."""
+    if scenario.outputs is None:
+        return None
+    return list(dict.fromkeys(list(scenario.outputs) + expect.variables(scenario.expectations)))
+
+
+def check_expectations(scenario: Scenario, summary: dict) -> dict:
+    """Evaluate the scenario's expectations on the results of a completed run: adds
+    ``expectations`` (the :class:`master.expectations.Outcome` list) and ``junit`` (the JUnit
+    XML file beside the results, RESULTS.junit.xml) to ``summary``."""
+    if not scenario.expectations or summary.get("results") is None:
+        summary.update(expectations=[], junit=None)
+        return summary
+    results = Path(summary["results"])
+    outcomes = expect.evaluate(scenario.expectations, results,
+                               results.with_suffix(".log.jsonl"), summary)
+    summary["expectations"] = outcomes
+    summary["junit"] = expect.write_junit(outcomes, results.with_suffix(".junit.xml"),
+                                          scenario.path.stem, summary.get("wall_time", 0.0))
+    return summary
+
+
 def run_scenario(path, results: Path | None = None, progress: bool = True,
                  resume: Path | None = None, fmu_dirs=()) -> dict:
     """``hsv run``: build, initialize (or resume from a checkpoint) and run; returns the summary.
@@ -216,4 +254,5 @@ def run_scenario(path, results: Path | None = None, progress: bool = True,
         sim.initialize()
         if resume is not None:
             sim.load_checkpoint(Path(resume))
-        return sim.run(append=resume is not None, interrupt=guard)
+        summary = sim.run(append=resume is not None, interrupt=guard)
+    return check_expectations(sc, summary)
