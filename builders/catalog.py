@@ -6,6 +6,7 @@ from .aero_datasets import DATASETS, resource_maker
 from .heating_datasets import resource_maker as heating_maker
 from .packaging import FmuSpec
 from .panel_datasets import aero_panel_dataset, resource_makers, struct_panel_dataset
+from .propulsion_datasets import engine
 from .struct_datasets import resource_maker as structure_maker
 from .thermal_rom.sample_case import sample_dataset as thermal_rom_sample
 
@@ -39,6 +40,18 @@ def _heating_spec(fmu_name: str, component: str) -> FmuSpec:
                     "temperatures in, heat fluxes out.",
         make_resources=heating_maker(component), stop_time=1.0, step_size=1e-3,
         example_inputs={"T_w[1]": 600.0, "p_e[2]": 5000.0, "V_inf": 1900.0})
+
+
+def _propulsion_spec(fmu_name: str, vehicle: str, inputs: dict) -> FmuSpec:
+    """The scramjet FMU of ``vehicle`` (its engine: builders/propulsion_datasets.py)."""
+    return FmuSpec(
+        name=fmu_name, module="slaves.propulsion", cls="Scramjet",
+        description=f"Thrust of {engine(vehicle)['description']}: 1-D scramjet, forebody and "
+                    "cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with "
+                    "thermal choking, thrust and its moment about the centre of gravity "
+                    "(Klock 2017, section 2.9.1); started and choked flags.",
+        class_attrs={"ENGINE": engine(vehicle)}, stop_time=1.0, step_size=1e-3,
+        example_inputs=inputs)
 
 
 def _structure_spec(fmu_name: str, cls: str, dataset: str, description: str,
@@ -98,6 +111,9 @@ SPECS: dict[str, FmuSpec] = {
             "shapes under aerodynamic generalised forces and enforced root motion; interface "
             "loads out.",
             {"Q[1]": 200.0, "Q[2]": -50.0, "u_root_dot[3]": 1e-3, "theta_root_dot[2]": 1e-3}),
+        _propulsion_spec("PropIc3x", "ic3x", {"phi": 0.25, "alpha": 0.05}),
+        _propulsion_spec("PropCruiser", "cruiser", {"phi": 0.2, "alpha": 0.03, "p_inf": 2188.4,
+                                                    "T_inf": 222.54}),
         FmuSpec(
             name="AeroFlutterPanel", module="slaves.aero", cls="AeroSurface",
             description="Piston-theory loads on the 2-D flutter panel (a simply supported strip "
