@@ -126,3 +126,42 @@ class InterfaceQuasiNewton(Accelerator):
     def load_state(self, state):
         self.old_windows = [(v.copy(), w.copy()) for v, w in state.get("old_windows", [])]
 
+
+
+class LinearPredictor:
+    """The first iterate of a group's window from the converged values at earlier communication
+    points (``plan.Predictor.LINEAR``): their linear extrapolation from the last two to the
+    window's end, or, when the same window is run again (a group nested in an iterated group
+    runs its window once per outer iteration), the values that window converged to last time.
+    Without two earlier points it holds the window-start values. Keeps at most three points;
+    the engine snapshots its :meth:`state` with the accelerators' so that a rejected window
+    leaves no points of a discarded trajectory."""
+
+    def __init__(self):
+        self.points: list[tuple[float, np.ndarray]] = []  # (time, converged values), ascending
+
+    @staticmethod
+    def _same(a: float, b: float) -> bool:
+        return abs(a - b) <= 1e-9 * max(1.0, abs(a), abs(b))
+
+    def first_iterate(self, t: float, h: float, x: np.ndarray) -> np.ndarray:
+        """The guess for window [t, t+h], whose signals are ``x`` at its start."""
+        pts = self.points
+        if pts and self._same(pts[-1][0], t + h):
+            return pts[-1][1].copy()
+        if len(pts) >= 2 and self._same(pts[-1][0], t):
+            (t0, x0), (t1, x1) = pts[-2], pts[-1]
+            return x1 + (x1 - x0) * (h / (t1 - t0))
+        return x.copy()
+
+    def converged(self, t: float, h: float, start: np.ndarray, end: np.ndarray):
+        """Window [t, t+h] converged from ``start`` to ``end``."""
+        pts = [p for p in self.points if p[0] < t and not self._same(p[0], t)]
+        pts += [(t, start.copy()), (t + h, end.copy())]
+        self.points = pts[-3:]
+
+    def state(self) -> list:
+        return [(t, x.copy()) for t, x in self.points]
+
+    def load_state(self, state: list):
+        self.points = [(t, x.copy()) for t, x in state]

@@ -38,8 +38,10 @@ import numpy as np
 
 from hsv_cosim.fmus.contract import InputTiming
 from .component import Component, FmuError
+from .acceleration import LinearPredictor
 from .plan import (Convergence, GaussSeidel, Group, Interpolation, Jacobi, Plan, PlanError,
                    gauss_seidel_order)
+from .plan_coupling import Predictor
 from .ssp import Connection
 
 
@@ -114,6 +116,8 @@ class Engine:
         self._index_signals()
         self.acc = {g.name: g.coupling.acceleration.build()
                     for g in self.groups.values() if g.iterated}
+        self.pred = {g.name: LinearPredictor() for g in self.groups.values()
+                     if g.iterated and g.coupling.predictor is Predictor.LINEAR}
         self.windows = {g.name: (_ImplicitWindow if g.iterated else _ExplicitWindow)(self, g)
                         for g in self.groups.values()}
         # the start-time settling: the plan's initial measure for every signal, else the root's
@@ -314,20 +318,27 @@ class Engine:
             self.components[name].set_state(self._saved_states[(group.name, name)])
 
     def _snapshot(self, group: Group):
-        """Signal values and the accelerators' reused history of every group below ``group``:
-        a rejected or re-run window must not leave history from a discarded trajectory."""
+        """Signal values, the accelerators' reused history and the predictors' points of every
+        group below ``group``: a rejected or re-run window must not leave history from a
+        discarded trajectory."""
         return {g.name: (self.lv[g.name].copy(), self.lv0[g.name].copy(), self.lvs[g.name].copy(),
-                         self.acc[g.name].state() if g.name in self.acc else None)
+                         self.acc[g.name].state() if g.name in self.acc else None,
+                         self.pred[g.name].state() if g.name in self.pred else None)
                 for g in group.groups()}
 
-    def _load(self, snap, keep: str | None = None):
-        """Put back a snapshot; the accelerator of group ``keep`` keeps its current history."""
-        for g, (a, b, c, acc) in snap.items():
+    def _load(self, snap, iterating: str | None = None):
+        """Put back a snapshot. ``iterating``: the group whose window is run again: its
+        accelerator keeps its current history, and the predictors below it keep their points
+        (the values a subgroup converged to in the discarded pass are its best first guess in
+        the next; a guess changes no accepted result beyond the convergence measures)."""
+        for g, (a, b, c, acc, pred) in snap.items():
             self.lv[g][:] = a
             self.lv0[g][:] = b
             self.lvs[g][:] = c
-            if acc is not None and g != keep:
+            if acc is not None and g != iterating:
                 self.acc[g].load_state(acc)
+            if pred is not None and iterating is None:
+                self.pred[g].load_state(pred)
 
     def _step_leaf(self, name: str, t: float, h: float):
         self._set_inputs(name, t, h)
@@ -396,7 +407,8 @@ class Engine:
         return {"lv": {k: v.copy() for k, v in self.lv.items()},
                 "lv0": {k: v.copy() for k, v in self.lv0.items()},
                 "lvs": {k: v.copy() for k, v in self.lvs.items()},
-                "acc": {k: a.state() for k, a in self.acc.items()}}
+                "acc": {k: a.state() for k, a in self.acc.items()},
+                "pred": {k: p.state() for k, p in self.pred.items()}}
 
     def load_engine_state(self, s: dict):
         for k, v in s["lv"].items():
@@ -407,6 +419,8 @@ class Engine:
             self.lvs[k][:] = v
         for k, a in self.acc.items():
             a.load_state(s["acc"].get(k, {}))
+        for k, p in self.pred.items():  # checkpoints written before predictors: none
+            p.load_state(s.get("pred", {}).get(k, []))
 
     def wall_times(self) -> dict[str, float]:
         return {n: c.wall_time for n, c in self.components.items()}
@@ -448,8 +462,10 @@ class _ImplicitWindow:
         acc = eng.acc[g.name]
         eng._save(g)
         snap = eng._snapshot(g)
-        x = lv[C].copy()
-        acc.start_window(self.atol + self.rtol * np.abs(x))
+        start = lv[C].copy()
+        pred = eng.pred.get(g.name)
+        x = start if pred is None else pred.first_iterate(t, h, start)
+        acc.start_window(self.atol + self.rtol * np.abs(start))
         for it in range(1, g.coupling.max_iterations + 1):
             lv[C] = x
             lv0[C] = x
@@ -461,7 +477,7 @@ class _ImplicitWindow:
             if worst <= 1.0:
                 break
             eng._restore(g)
-            eng._load(snap, keep=g.name)  # this group's own iteration history goes on
+            eng._load(snap, iterating=g.name)  # this group's own iteration history goes on
             x = acc.next(x, gx)
         else:
             k = int(np.argmax(err / tol))
@@ -470,6 +486,8 @@ class _ImplicitWindow:
                 f"t = {t:.9g} s (step {h:.9g} s): largest change {err[k]:.3e} in "
                 f"{'.'.join(eng.signals[C[k]])} (tolerance {tol[k]:.3e})")
         acc.end_window()
+        if pred is not None:
+            pred.converged(t, h, start, lv[C])
         eng.stats.iterations[g.name] = eng.stats.iterations.get(g.name, 0) + it
         eng.stats.residual[g.name] = max(eng.stats.residual.get(g.name, 0.0), worst)
 

@@ -14,6 +14,7 @@ import dataclasses
 import math
 import re
 from dataclasses import dataclass, field
+from enum import Enum
 
 from hsv_cosim.fmus.contract import InputTiming
 from . import acceleration
@@ -164,6 +165,19 @@ def _signature(cls) -> str:
     return f"{cls.__name__}({', '.join(f.name for f in dataclasses.fields(cls))})"
 
 
+# ---------------------------------------------------------------- first iterates
+class Predictor(str, Enum):
+    """The first iterate of an implicit group's window: ``HOLD`` the coupling signals' values
+    at the window start (the last window's converged values), ``LINEAR`` their linear
+    extrapolation from the converged values at the last two communication points (and, when
+    the window is re-run inside an outer iteration, the values it converged to in the last
+    run). Only the first guess changes: a window is accepted, either way, when its signals
+    agree within the convergence measures."""
+
+    HOLD = "hold"
+    LINEAR = "linear"
+
+
 # ---------------------------------------------------------------- the two couplings
 @dataclass(frozen=True)
 class Explicit:
@@ -181,13 +195,15 @@ class Implicit:
     values: trapezoidal, second order) or ``InputTiming.END`` (its end value: first order, a
     backward-Euler hold); ``end_inputs``: with MEAN, components below the group that take end
     values all the same, because their own scheme averages its input time levels (FMUs that
-    declare END in their build annotation need not be listed)."""
+    declare END in their build annotation need not be listed); ``predictor``: the window's
+    first iterate, :class:`Predictor` (``LINEAR`` saves iterations on a smooth trajectory)."""
 
     convergence: tuple[Convergence, ...] = (Convergence(),)
     acceleration: NoAcceleration | ConstantRelaxation | Aitken | IQNILS = NoAcceleration()
     max_iterations: int = 50
     inputs: InputTiming = InputTiming.MEAN
     end_inputs: tuple[str, ...] = field(default=())
+    predictor: Predictor = Predictor.HOLD
 
     def __post_init__(self):
         conv = (self.convergence,) if isinstance(self.convergence, Convergence) else \
@@ -220,6 +236,11 @@ class Implicit:
                             "values already (inputs = 'end'); end_inputs only means something "
                             "with inputs = 'mean'")
         object.__setattr__(self, "end_inputs", ends)
+        try:
+            object.__setattr__(self, "predictor", Predictor(self.predictor))
+        except ValueError:
+            raise PlanError("Implicit", "predictor", f"= {self.predictor!r}: give "
+                            + " or ".join(repr(p.value) for p in Predictor)) from None
 
     def entry_of(self, signal: str) -> int | None:
         """The index of the convergence entry of ``signal`` (``component.variable``): the first

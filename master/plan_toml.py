@@ -18,6 +18,8 @@
     max_iterations = 30
     inputs = "mean"                       # InputTiming.MEAN; "end": InputTiming.END
     end_inputs = []                       # components that take end values all the same
+    predictor = "linear"                  # Predictor.LINEAR: the first iterate extrapolated
+                                          # from the last two windows; "hold" (the default)
     [[plan.groups.aeroelastic.convergence]]   # Convergence(signals, atol, rtol), first match wins
     signals = ["struct*.u_*"]             # patterns of component.variable; "*" every signal
     atol = 1e-5
@@ -43,7 +45,8 @@ from .plan_coupling import ACCELERATIONS
 ORDERS = {"gauss-seidel": GaussSeidel, "jacobi": Jacobi}
 COUPLINGS = {"explicit": Explicit, "implicit": Implicit}
 GROUP_KEYS = ("members", "order", "coupling", "substeps", "interpolation")
-IMPLICIT_KEYS = ("convergence", "acceleration", "max_iterations", "inputs", "end_inputs")
+IMPLICIT_KEYS = ("convergence", "acceleration", "max_iterations", "inputs", "end_inputs",
+                 "predictor")
 CONVERGENCE_KEYS = ("signals", "atol", "rtol")
 PLAN_KEYS = ("root", "groups", "initial")
 
@@ -244,6 +247,8 @@ def _group_dict(g: Group) -> dict:
             d["inputs"] = c.inputs.value
         if c.end_inputs:
             d["end_inputs"] = list(c.end_inputs)
+        if c.predictor is not default.predictor:
+            d["predictor"] = c.predictor.value
         d["convergence"] = [{"signals": e.signals[0] if len(e.signals) == 1 else list(e.signals),
                              "atol": e.atol, "rtol": e.rtol} for e in c.convergence]
     return d

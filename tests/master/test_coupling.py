@@ -19,6 +19,7 @@ from hsv_cosim.master.coupling import RunError
 from hsv_cosim.master.ssp import Connection
 from hsv_cosim.master.plan import (IQNILS, Aitken, Convergence, GaussSeidel, Group, Implicit, InputTiming,
                                    Jacobi, NoAcceleration)
+from hsv_cosim.master.plan_coupling import Predictor
 from hsv_cosim.master.run import Experiment, Simulation
 
 LINKS = [Connection("m1", "x", "m2", "x_in"), Connection("m1", "v", "m2", "v_in"), Connection("m2", "F", "m1", "F")]
@@ -121,6 +122,44 @@ def test_acceleration_needs_fewer_iterations(test_fmus, p):
     assert means["iqn-ils"] < means["none"]
     if p is STRONG:
         assert means["aitken"] < means["none"]
+
+
+def _predicted(test_fmus, predictor, nested, tol):
+    """The oscillator at a 1 ms step, iterated to ``tol``; ``nested``: inside an outer
+    iterated group with a lag fed by x1 (a loop inside a loop, as the interface loop inside
+    the aeroelastic loop: the inner window runs again in every outer iteration)."""
+    kw = dict(acceleration=IQNILS(reuse=2), max_iterations=200, predictor=predictor)
+    inner = iterated(["m1", "m2"], tol, name="inner" if nested else "root", **kw)
+    extra, links, start = {}, LINKS, {}
+    if nested:
+        extra = {"lag": Component("lag", test_fmus["FirstOrderLag"])}
+        links, start = LINKS + [Connection("m1", "x", "lag", "u")], {"lag": {"tau": 0.2}}
+    plan = iterated([inner, "lag"], tol, **kw) if nested else inner
+    with simulation(test_fmus, WEAK, 0.001, 1.0, plan=plan, links=links, extra=extra,
+                    start_values=start) as sim:
+        sim.initialize()
+        summary = sim.run()
+        state = final_state(sim)
+        if nested:
+            state = np.r_[state, extra["lag"].get(extra["lag"].vector(["y"]))]
+        return state, summary["mean_iterations"]
+
+
+@pytest.mark.parametrize("nested", [False, True], ids=["one-group", "nested"])
+def test_the_linear_predictor_saves_iterations_not_accuracy(test_fmus, nested):
+    """The first iterate extrapolated from the last two windows (and, in the inner loop, the
+    last outer iteration's values): fewer iterations, and the converged state within the
+    iteration tolerance of the held first iterate's. Each window is accepted when its signals
+    agree within the tolerance either way, so the runs differ by less than one tolerance
+    (measured 5e-7 of 1e-5 over 1000 windows)."""
+    tol = 1e-5  # above the extrapolation's error h^2 x'' ~ 3e-6: one iteration may do
+    hold, it_hold = _predicted(test_fmus, Predictor.HOLD, nested, tol)
+    lin, it_lin = _predicted(test_fmus, Predictor.LINEAR, nested, tol)
+    print(f"\niterations per window, hold {it_hold}, linear {it_lin}; "
+          f"|difference| {np.abs(lin - hold).max():.2e}")
+    assert all(it_lin[g] <= it_hold[g] for g in it_hold)
+    assert sum(it_lin.values()) < 0.8 * sum(it_hold.values())
+    assert np.abs(lin - hold).max() <= tol * max(1.0, np.abs(hold).max())
 
 
 def test_gauss_seidel_order_from_connections(test_fmus):

@@ -15,6 +15,7 @@ from hsv_cosim.master.plan import (IQNILS, Aitken, ConstantRelaxation, Convergen
                                    GaussSeidel, Group, Implicit, InputTiming, Interpolation, Jacobi,
                                    NoAcceleration, Plan, PlanError)
 from hsv_cosim.master.observers import Observer
+from hsv_cosim.master.plan_coupling import Predictor
 from hsv_cosim.master.plan_toml import plan_from_toml, plan_to_dict, plan_to_toml
 from tests.master.test_coupling import STRONG, WEAK, final_state, simulation
 
@@ -36,6 +37,8 @@ SCENARIOS = files("hsv_cosim.models_xml") / "scenarios"
     (lambda: Implicit(max_iterations=0), r"Implicit: max_iterations = 0 must be an integer >= 1"),
     (lambda: Implicit(acceleration="iqn-ils"), r"Implicit: acceleration = 'iqn-ils': give"),
     (lambda: Implicit(inputs="start"), r"Implicit: inputs = 'start': give 'mean' or 'end'"),
+    (lambda: Implicit(predictor="quadratic"),
+     r"Implicit: predictor = 'quadratic': give 'hold' or 'linear'"),
     (lambda: Implicit(convergence=[]), r"Implicit: convergence = \[\]"),
     (lambda: Implicit(convergence=[Convergence(), Convergence("m1.x")]),
      r"Implicit: convergence entry 1 matches every signal .* put the catch-all last"),
@@ -103,6 +106,9 @@ members = ["m2"]
      r"\['omega'\]"),
     (BASE + 'coupling = "implicit"\ninputs = "start"\n',
      r"\[plan.groups.s\] inputs = 'start': give 'mean' or 'end'"),
+    (BASE + 'coupling = "implicit"\npredictor = "cubic"\n',
+     r"\[plan.groups.s\] predictor = 'cubic': give 'hold' or 'linear'"),
+    (BASE + 'predictor = "linear"\n', r'\[plan.groups.s\] predictor needs coupling = "implicit"'),
     (BASE + 'coupling = "implicit"\nend_inputs = "m2"\n',
      r"\[plan.groups.s\] end_inputs = 'm2': give a list of component names"),
     (BASE + 'coupling = "implicit"\ninputs = "end"\nend_inputs = ["m2"]\n',
@@ -173,7 +179,8 @@ def _big_plan() -> Plan:
     """Every type and every non-default value the TOML form has."""
     fast = Group("fast", ["m2", "lag"], order=Jacobi(), substeps=4,
                  interpolation=Interpolation.LINEAR,
-                 coupling=Implicit(acceleration=Aitken(initial=0.3), inputs=InputTiming.END))
+                 coupling=Implicit(acceleration=Aitken(initial=0.3), inputs=InputTiming.END,
+                                   predictor=Predictor.LINEAR))
     inner = Group("inner", ["gain"], coupling=Implicit(acceleration=ConstantRelaxation(0.7),
                                                        end_inputs=["gain"], max_iterations=7))
     return Plan(Group("top level", ["m1", fast, inner, "w"], order=GaussSeidel(auto=True),
@@ -207,12 +214,13 @@ def test_shipped_scenarios_plans():
     structures = ["struct", "struct_fin1", "struct_fin2", "struct_fin3", "struct_fin4"]
     interface = Group("interface", structures, coupling=Implicit(
         convergence=[Convergence("*", atol=1e-5, rtol=1e-4)], acceleration=IQNILS(reuse=4),
-        max_iterations=30, inputs=InputTiming.END))
+        max_iterations=30, inputs=InputTiming.END, predictor=Predictor.LINEAR))
     assert plan_of("ic3x_aeroelastic_doublet.toml") == Plan(Group(
         "aeroelastic", ["body", "aero", "aero_fin1", "aero_fin2", "aero_fin3", "aero_fin4",
                         interface],
         coupling=Implicit(convergence=[Convergence("*", atol=1e-5, rtol=1e-3)],
-                          acceleration=IQNILS(reuse=4), max_iterations=30)))
+                          acceleration=IQNILS(reuse=4), max_iterations=30,
+                          predictor=Predictor.LINEAR)))
 
 
 # ---------------------------------------------------------------- the engine only reads it

@@ -1,0 +1,167 @@
+"""The README's aeroelastic doublet (issue 13): wall seconds per simulated second, with the
+per-FMU and master breakdown of the issue's table and a machine-speed reference measured in
+the same run, so that figures from two machines (or two loads of one) compare.
+
+    python tests/benchmarks/bench_ic3x_doublet.py [--stop T] [--shift] [--fmu-dir DIR]
+        [--csv OUT] [--compare BASE.csv] [--no-predictor] [--interval H]
+
+``--shift`` moves the fin doublet (0.5-0.9 s) into the first 0.3 s, compressed twice (steps at
+0.05, 0.15 and 0.25 s), so a short run covers the smooth phase and the doublet. ``--compare``
+prints, per recorded signal, the largest difference against a CSV of an earlier run over that
+signal's range (what issue 13's results tolerance is stated in). Not a test: the machine is
+shared; the reference below is what the wall figures are to be read against.
+
+Breakdown: each component's FMI calls are wrapped (from outside, by this script) with a timer
+and a counter: an aero FMU computes its loads when its outputs are read (fmi2GetReal), a
+structure in fmi2DoStep; "FMU state" is fmi2GetFMUstate/fmi2SetFMUstate; "master" is the rest
+of the run's wall time (the engine, the accelerators, the CSV).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
+sys.path.insert(0, str(REPO))
+
+from hsv_cosim.fmus.physics import gas_dynamics as gd  # noqa: E402
+from hsv_cosim.master.scenario import build, load_scenario  # noqa: E402
+
+from tests.benchmarks.timing import per_call  # noqa: E402
+
+SCENARIO = REPO / "models_xml" / "scenarios" / "ic3x_aeroelastic_doublet.toml"
+CALLS = {"get": "get", "set": "set", "do_step": "doStep", "get_state": "state",
+         "set_state": "state"}
+#: the table's rows: component name prefix -> row label
+ROWS = [("aero_fin", "four fin aero"), ("aero", "body aero"), ("body", "6-DOF"),
+        ("struct_fin", "four fin structures"), ("struct", "body structure")]
+
+
+def machine_reference() -> float:
+    """Seconds per shock-expansion evaluation (2.13-2.34) at Mach 6 on a fixed set of 21,315
+    inclinations (the seed's SEP mesh size), every regime: the machine's speed at this kind of
+    work, measured in the same run as the doublet."""
+    theta = np.deg2rad(np.random.default_rng(2017).uniform(-50.0, 60.0, 21_315))
+    return per_call(lambda: gd.shock_expansion_cp(6.0, theta))
+
+
+def shift_doublet(inputs: dict) -> None:
+    """The fin schedules' times t >= 0.5 s mapped to 0.05 + (t - 0.5)/2: the doublet inside
+    the first 0.3 s."""
+    for name, table in inputs.items():
+        if ".delta[" in name:
+            table["times"] = [t if t < 0.5 else 0.05 + (t - 0.5) / 2 for t in table["times"]]
+
+
+def instrument(components) -> dict:
+    """Wrap every component's FMI methods with a timer and a counter (per component and call
+    kind: ``stats[name][kind] = [calls, seconds]``)."""
+    stats = defaultdict(lambda: defaultdict(lambda: [0, 0.0]))
+    for name, comp in components.items():
+        for method, kind in CALLS.items():
+            fn = getattr(comp, method)
+
+            def timed(*a, _fn=fn, _cell=stats[name][kind], **kw):
+                t0 = time.perf_counter()
+                try:
+                    return _fn(*a, **kw)
+                finally:
+                    _cell[0] += 1
+                    _cell[1] += time.perf_counter() - t0
+            setattr(comp, method, timed)
+    return stats
+
+
+def run(stop: float, shift: bool, fmu_dirs, csv: Path, interval: float | None,
+        predictor: bool | None):
+    sc = load_scenario(SCENARIO, fmu_dirs=fmu_dirs)
+    sc.experiment["stop"] = stop
+    if interval:
+        sc.experiment["output_interval"] = interval
+    if shift:
+        shift_doublet(sc.inputs)
+    if predictor is False:
+        for group in sc.plan["groups"].values():
+            group.pop("predictor", None)
+    with build(sc, results=csv) as sim:
+        sim.initialize(self_test=False)
+        stats = instrument(sim.components)
+        t0 = time.perf_counter()
+        summary = sim.run()
+        wall = time.perf_counter() - t0
+    return wall, summary, stats
+
+
+def report(stop, wall, summary, stats, ref):
+    windows = summary["windows_run"]
+    print(f"\nIC3X aeroelastic doublet, {stop:g} s simulated, {windows} windows")
+    print(f"machine reference (shock-expansion, 21,315 panels): {ref * 1e3:.3f} ms")
+    print(f"wall: {wall:.1f} s, {wall / stop:.1f} wall s per simulated s "
+          f"({wall / stop / ref:,.0f} reference evaluations per simulated s)")
+    print("iterations per window: " + ", ".join(
+        f"{g} {n:.2f}" for g, n in summary["mean_iterations"].items()))
+    rows = defaultdict(float)
+    for name, kinds in stats.items():
+        label = next(lab for prefix, lab in ROWS if name.startswith(prefix))
+        rows[label] += sum(s for k, (n, s) in kinds.items() if k != "state")
+    state = sum(kinds["state"][1] for kinds in stats.values())
+    rows["FMU state (save + restore)"] = state
+    rows["master (engine, accelerators, CSV)"] = wall - sum(rows.values())
+    print(f"\n| item | wall s per simulated s |\n| --- | --- |")
+    for label, s in rows.items():
+        print(f"| {label} | {s / stop:.2f} |")
+    print(f"| total | {wall / stop:.2f} |")
+    calls = defaultdict(int)
+    for kinds in stats.values():
+        for k, (n, _) in kinds.items():
+            calls[k] += n
+    print("\nFMI calls per window: " + ", ".join(f"{k} {n / windows:.1f}"
+                                               for k, n in sorted(calls.items())))
+    steps = {name: kinds["doStep"][0] / windows for name, kinds in stats.items()}
+    print("doStep per window: " + ", ".join(f"{n} {s:.2f}" for n, s in steps.items()))
+
+
+def compare(csv: Path, base: Path):
+    """Largest difference of every signal against ``base`` over the signal's range in base."""
+    from fmpy.util import read_csv
+    a, b = read_csv(csv), read_csv(base)
+    n = min(len(a), len(b))
+    print(f"\nagainst {base} ({n} rows): largest |difference| / range of the signal")
+    worst = 0.0
+    for name in b.dtype.names[1:]:
+        rng = float(np.ptp(b[name][:n])) or max(abs(float(b[name][0])), 1e-300)
+        d = float(np.max(np.abs(a[name][:n] - b[name][:n]))) / rng
+        worst = max(worst, d)
+        print(f"  {name:28s} {d:.2e}  (range {rng:.4g})")
+    print(f"  worst: {worst:.2e}")
+    return worst
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--stop", type=float, default=2.0)
+    ap.add_argument("--shift", action="store_true", help="the doublet inside the first 0.3 s")
+    ap.add_argument("--fmu-dir", action="append", default=[])
+    ap.add_argument("--csv", type=Path, default=REPO / "results" / "bench_ic3x_doublet.csv")
+    ap.add_argument("--compare", type=Path)
+    ap.add_argument("--interval", type=float, help="output interval (default the scenario's)")
+    ap.add_argument("--no-predictor", action="store_true",
+                    help="the groups' first iterate without the predictor")
+    args = ap.parse_args(argv)
+    dirs = [Path(d) for d in args.fmu_dir] + [REPO / "build" / "fmus"]
+    ref = machine_reference()
+    wall, summary, stats = run(args.stop, args.shift, dirs, args.csv, args.interval,
+                               False if args.no_predictor else None)
+    report(args.stop, wall, summary, stats, ref)
+    if args.compare:
+        compare(args.csv, args.compare)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
