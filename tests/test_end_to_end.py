@@ -9,7 +9,7 @@ import numpy as np
 from fmpy.util import read_csv
 
 from hsv_cosim.builders.systems import SYSTEMS, write_systems
-from hsv_cosim.master.scenario import build, load_scenario
+from hsv_cosim.master.testing import run
 
 REPO = Path(__file__).resolve().parent.parent
 MODELS = REPO / "models_xml"
@@ -27,18 +27,12 @@ def test_committed_systems_match_a_fresh_build(tmp_path):
 
 
 def _run_scenario(built, tmp_path, name: str, stop: float, extra_outputs=()):
-    """The committed scenario ``name``, cut to ``stop`` seconds, with the session's FMUs."""
-    sc = load_scenario(MODELS / "scenarios" / f"{name}.toml",
-                       fmu_dirs=[Path(built["SixDofBody"]).parent])
-    sc.experiment["stop"] = stop
-    sc.outputs = list(sc.outputs or [])
-    sc.outputs += [o for o in extra_outputs if o not in sc.outputs]
-    res = tmp_path / f"{name}.csv"
-    with build(sc, results=res) as sim:
-        sim.initialize()
-        summary = sim.run()
-    assert summary["stop_reached"]
-    return summary, read_csv(res)
+    """The committed scenario ``name``, cut to ``stop`` seconds, with the session's FMUs, through
+    the pytest API users write their integration tests with (hsv_cosim.master.testing)."""
+    res = run(MODELS / "scenarios" / f"{name}.toml", results_dir=tmp_path, stop=stop,
+              outputs=extra_outputs, fmu_dirs=[Path(built["SixDofBody"]).parent])
+    assert res.summary["stop_reached"]
+    return res.summary, read_csv(res.csv)
 
 
 def test_ic3x_rigid_glide_scenario_runs(built, tmp_path):
