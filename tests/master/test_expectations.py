@@ -183,7 +183,7 @@ def test_a_malformed_expectation_is_refused_before_the_run(tmp_path, test_fmus):
         load_scenario(path)
 
 
-@pytest.mark.parametrize("name", ["ic3x_rigid_glide"])
+@pytest.mark.parametrize("name", ["ic3x_rigid_glide", "ic3x_aeroelastic_doublet"])
 def test_shipped_scenarios_state_reasoned_expectations(name):
     from hsv_cosim.master.shipped import scenarios_dir
     sc = load_scenario(scenarios_dir() / f"{name}.toml")
