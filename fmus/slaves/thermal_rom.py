@@ -6,8 +6,8 @@ positive into the wall), are mapped onto the modes by the dataset's ``Phi^T B`` 
 generalised heat equation from the coordinates ``a_start`` (default: the dataset's initial
 state), stepped by Crank-Nicolson in substeps of at most ``max_substep`` with the property ROM
 (C_r, K_r, g_r of the modal coordinates) evaluated at each step's midpoint in a fixed-point loop
-to ``tol`` (K), started from the previous substep's increment extrapolated (kept in the FMU
-state, so a rollback restores it too). A substep whose loop does not converge is halved, up to
+to ``tol`` (K), started from the last two substeps' rates extrapolated (kept in the FMU state,
+so a rollback restores them too). A substep whose loop does not converge is halved, up to
 four times (:func:`..physics.thermal_rom.advance`), before the step returns fmi2Discard (retry
 with a smaller step).
 
@@ -113,14 +113,14 @@ class ThermalRom(HsvSlave):
                                    description="Most fixed-point iterations a substep of the "
                                                "last step took")
         self.a = st.a_init.copy()
-        self.last = None          # (increment, length) of the last substep: the next's start
+        self.history = ()         # the last substeps' (increment, length): the next's start
         self.warned = False
         self.freeze_interface()
 
     # ------------------------------------------------------------------ FMI life cycle
     def initialize(self):
         self.a = self.r[self.k_a0].copy()
-        self.last = None
+        self.history = ()
         self.warned = False
         self._write_outputs(self.a)
 
@@ -128,14 +128,15 @@ class ThermalRom(HsvSlave):
         # outside the training box the properties are those of the nearest trained point: the
         # extrapolated polynomial is unbounded there (the seed found the solution diverges)
         st = self.static
-        return tr.unpack_properties(st.props.predict(np.clip(a, st.lower, st.upper)), st.n)
+        return tr.unpack_properties(st.props.predict(np.minimum(np.maximum(a, st.lower),
+                                                                st.upper)), st.n)
 
     def do_step(self, current_time, step_size):
         st = self.static
         f = st.flux_modes @ self.r[self.k_q]
         try:
             done = tr.advance(self.a, f, step_size, float(self.r[self.k_dt]), self._properties,
-                              float(self.r[self.k_tol]), self.last)
+                              float(self.r[self.k_tol]), self.history)
         except tr.ConvergenceError as e:
             self.log(f"doStep from t = {current_time!r} s (h = {step_size!r} s): {e}; "
                      f"station fluxes {self.suspects()}: retry with a smaller step",
@@ -145,7 +146,7 @@ class ThermalRom(HsvSlave):
             raise FmuInputError(f"the generalised system is singular ({e}) at coordinates "
                                 f"{self.a.tolist()}: caused by input {self.suspects()}") from None
         self._write_outputs(done.a)   # raises (and the step is undone) on a non-physical field
-        self.a, self.last = done.a, done.last
+        self.a, self.history = done.a, done.history
         self.i[self.o_iter] = done.iterations
         return True
 

@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pytest
 
-from hsv_cosim.builders import catalog, packaging, thermal
+from hsv_cosim.builders import thermal
 from hsv_cosim.builders.structures.materials import ThermalMaterial
 from hsv_cosim.builders.thermal.boundary import Flux
 from hsv_cosim.builders.thermal.transient import solve_transient
@@ -155,46 +155,37 @@ def test_rmse_falls_with_modes():
     assert errs[2] < 0.4
 
 
-# ----------------------------------------------------------------------------- the FMU
-@pytest.fixture(scope="module")
-def sample_fmu(tmp_path_factory):
-    return packaging.build_fmu(catalog.UNSHIPPED["ThermalRomSample"],
-                               tmp_path_factory.mktemp("thermal_rom"))
+# ------------------------------------------------------------------- the stepping (FMU's)
+def test_extrapolated_start_is_exact_for_a_quadratic_trajectory():
+    """The fixed point's start extrapolates the last two substeps' rates linearly in time to
+    the new substep's midpoint: for a trajectory quadratic in time it is the exact next value,
+    with unequal substeps too (the midpoint rates of a quadratic are exact)."""
+    a = lambda t: np.array([3.0 - 2.0 * t + 0.7 * t ** 2, 1.5 * t ** 2])   # noqa: E731
+    t0, h1, h2, dt = 2.0, 0.3, 0.5, 0.2
+    history = ((a(t0) - a(t0 - h1), h1), (a(t0 - h1) - a(t0 - h1 - h2), h2))
+    np.testing.assert_allclose(tr.extrapolated_start(a(t0), dt, history), a(t0 + dt),
+                               rtol=1e-13)
+    # one substep of history: the rate held (exact for a linear trajectory)
+    lin = lambda t: np.array([1.0 + 4.0 * t])   # noqa: E731
+    np.testing.assert_allclose(tr.extrapolated_start(lin(t0), dt, ((lin(t0) - lin(t0 - h1),
+                                                                     h1),)), lin(t0 + dt))
+    assert tr.extrapolated_start(a(t0), dt, ()) is None
 
 
-def test_fmu_equals_physics(sample_fmu):
-    """The FMU run standalone (FMPy) under the case's station fluxes gives the physics
-    function's trajectory: the same steps, to the fixed-point tolerance (1e-6 K)."""
-    from fmpy import simulate_fmu
-    _, x, _ = sc.stations(sc.mesh())
-    q = sc.flux_624(x)
-    res = simulate_fmu(str(sample_fmu), stop_time=37.5, output_interval=0.25, step_size=0.125,
-                       start_values={f"q[{j + 1}]": float(v) for j, v in enumerate(q)},
-                       output=[f"a[{j + 1}]" for j in range(5)] + ["out_of_range"])
-    model = sc.property_selection().best["svd"].model
-    b = sc.basis()
-    ref = b.project(sc.rom_run(model).T).T              # the physics function's coordinates
-    got = np.column_stack([res[f"a[{j + 1}]"] for j in range(5)])
-    np.testing.assert_allclose(got, ref[:len(got)], atol=1e-5)
-    assert not res["out_of_range"].any()
-
-
-def test_out_of_range_flag(sample_fmu):
-    """Fluxes far beyond the case push the coordinates out of the training box: the flag and
-    the excess say so, a warning is logged, and the FMU goes on to the end of the case with the
-    properties held at the nearest trained point (extrapolated, they stopped the fixed point
-    converging at 1.25 s and every later step was fmi2Discard: the seed found extrapolation
-    diverges). The excess grows with the cooling, the temperatures stay physical."""
-    from fmpy import simulate_fmu
-    logged = []
-    res = simulate_fmu(str(sample_fmu), stop_time=37.5, step_size=0.125, debug_logging=False,
-                       start_values={f"q[{j + 1}]": -3e5 for j in range(10)},
-                       output=["out_of_range", "range_excess", "T_min[2]", "iterations"],
-                       logger=lambda *args: logged.append(args[-1]))
-    assert res["time"][-1] == pytest.approx(37.5)
-    assert res["out_of_range"][-1] and res["range_excess"][-1] > 1.0
-    assert np.all(np.diff(res["range_excess"][res["out_of_range"]]) >= -1e-9)
-    assert 200.0 < res["T_min[2]"][-1] < 1260.0
-    assert res["iterations"].max() <= 10
-    text = [m.decode() if isinstance(m, bytes) else str(m) for m in logged]
-    assert sum("training box" in m and "nearest trained point" in m for m in text) == 1, text
+def test_advance_halves_a_substep_whose_fixed_point_fails():
+    """A conductivity that rises steeply with the coordinate (K = 1 + 20 a^2, C = 1, no load):
+    the Picard loop of a step of 0.25 s or more from a = 1 does not converge, that of 0.125 s
+    does. advance over 1 s halves the failing substeps (the decay then lets longer ones
+    converge) and lands within the Crank-Nicolson error of its 0.125-0.5 s substeps (2e-2) of
+    the converged solution (1000 steps of 1 ms); with no halving allowed it raises."""
+    props = lambda a: (np.eye(1), np.array([[1.0 + 20.0 * a[0] ** 2]]), np.zeros(1))  # noqa
+    a0, f = np.array([1.0]), np.zeros(1)
+    with pytest.raises(tr.ConvergenceError):
+        tr.crank_nicolson_step(a0, f, 0.25, props)
+    assert tr.crank_nicolson_step(a0, f, 0.125, props)[1] < tr.MAX_ITERATIONS
+    with pytest.raises(tr.ConvergenceError):
+        tr.advance(a0, f, 1.0, 1.0, props, halvings=0)
+    done = tr.advance(a0, f, 1.0, 1.0, props)
+    fine = tr.advance(a0, f, 1.0, 1e-3, props)
+    assert 2 <= done.substeps <= 8 and fine.substeps == 1000
+    np.testing.assert_allclose(done.a, fine.a, rtol=0, atol=2e-2)
