@@ -139,27 +139,17 @@ SPECS: dict[str, FmuSpec] = {
                         "damping).",
             make_resources=resource_makers("clamped")[1], stop_time=1.0, step_size=5e-4,
             example_inputs={"Q[1]": 10.0, "Q[2]": -3.0}),
+        FmuSpec(
+            name="ThermalRomSample", module="slaves.thermal_rom", cls="ThermalRom",
+            description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's "
+                        "sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; "
+                        "Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression "
+                        "property ROM; station heat fluxes in, wall, probe and extreme "
+                        "temperatures out (builders/thermal_rom/sample_case.py).",
+            make_resources=thermal_rom_sample, stop_time=37.5, step_size=0.125,
+            example_inputs={"q[1]": -1.2e5, "q[5]": -6.0e4, "q[12]": -2.0e4}),
     ]
 }
-
-
-#: Built by their own tests, not shipped (not in SPECS, so neither built by ``hsv build`` nor in
-#: models_xml): ThermalRomSample fails the fuzz test's "sane step after an accepted hostile step"
-#: check - station fluxes of 1e6 W/m^2 for one step drive its coordinates far out of the training
-#: range, where the extrapolated property ROM stops the fixed point converging (fmi2Discard on every
-#: later step). It ships when the ROM refuses or survives that (issue 11).
-UNSHIPPED = {spec.name: spec for spec in [
-    FmuSpec(
-        name="ThermalRomSample", module="slaves.thermal_rom", cls="ThermalRom",
-        description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's "
-                    "sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; "
-                    "Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression "
-                    "property ROM; station heat fluxes in, wall, probe and extreme "
-                    "temperatures out (builders/thermal_rom/sample_case.py).",
-        make_resources=thermal_rom_sample, stop_time=37.5, step_size=0.125,
-        input_timing=InputTiming.MEAN,
-        example_inputs={"q[1]": -1.2e5, "q[5]": -6.0e4, "q[12]": -2.0e4}),
-]}
 
 
 def select(names) -> list[FmuSpec]:
