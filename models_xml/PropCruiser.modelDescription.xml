@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="PropCruiser" guid="{64f54401-fa4f-6141-1e36-96d5dcdf6425}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+fff9343abd2a" description="Thrust of the AFRL ISR cruiser scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
+<fmiModelDescription fmiVersion="2.0" modelName="PropCruiser" guid="{eb7fe954-e79b-37f9-4910-fe3a4653fb16}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+006f4d743f1b" description="Thrust of the AFRL ISR cruiser scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="PropCruiser" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -47,7 +47,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+fff9343abd2a" codeHash="fff9343abd2a093b69477b1b9d2059890afca021d45df0fefe5a2c34e0e6ee8c" bundle="hsvlib_fff9343abd2a" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+006f4d743f1b" codeHash="006f4d743f1b9628055e5d2ae9f9785235049d675003c7a2139e0eed3eda53df" bundle="hsvlib_006f4d743f1b" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -129,7 +129,7 @@
     <ScalarVariable name="thrust" valueReference="25" description="Thrust along d_thrust, F^P of (2.126) (0 when unstarted; negative: net drag)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="m_air" valueReference="26" description="Air mass flow through the engine" causality="output" variability="continuous">
+    <ScalarVariable name="m_air" valueReference="26" description="Air mass flow through the engine (0 when unstarted)" causality="output" variability="continuous">
       <Real unit="kg/s"/>
     </ScalarVariable>
     <ScalarVariable name="m_fuel" valueReference="27" description="Hydrogen mass flow burnt, f_st min(phi, phi_choke) m_air" causality="output" variability="continuous">
@@ -180,10 +180,10 @@
     <ScalarVariable name="u_e" valueReference="42" description="Velocity at the nozzle exit" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_choke" valueReference="43" description="Equivalence ratio that thermally chokes the combustor at this flight condition (0 when unstarted, 1000 when none does)" causality="output" variability="continuous">
+    <ScalarVariable name="phi_choke" valueReference="43" description="Equivalence ratio that thermally chokes the combustor at this flight condition (0 when the inlet or diffuser is unstarted, 1000 when none does)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="started" valueReference="44" description="1: the inlet and diffuser are started (supersonic throughout); 0: unstarted" causality="output" variability="continuous">
+    <ScalarVariable name="started" valueReference="44" description="1: started (supersonic throughout); 0: unstarted" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="choked" valueReference="45" description="1: the combustor is thermally choked (phi &gt;= phi_choke, heat addition limited to it)" causality="output" variability="continuous">
@@ -199,7 +199,7 @@
       <Unknown index="24" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="25" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="26" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="27" dependencies="14 15 16 17 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="28" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="29" dependencies="14 15 16 17" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="30" dependencies="14 15 16 17" dependenciesKind="dependent dependent dependent dependent"/>
@@ -217,7 +217,7 @@
       <Unknown index="42" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="43" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="44" dependencies="14 15 16 17 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="14 15 16 17 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="46" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>

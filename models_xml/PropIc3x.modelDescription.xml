@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="PropIc3x" guid="{8e7b2b7c-202d-88d5-6b41-5f88922ea213}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+fff9343abd2a" description="Thrust of the IC3X scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
+<fmiModelDescription fmiVersion="2.0" modelName="PropIc3x" guid="{950cb12e-86ad-b993-3510-dba5e12715b3}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+006f4d743f1b" description="Thrust of the IC3X scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="PropIc3x" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -47,7 +47,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+fff9343abd2a" codeHash="fff9343abd2a093b69477b1b9d2059890afca021d45df0fefe5a2c34e0e6ee8c" bundle="hsvlib_fff9343abd2a" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+006f4d743f1b" codeHash="006f4d743f1b9628055e5d2ae9f9785235049d675003c7a2139e0eed3eda53df" bundle="hsvlib_006f4d743f1b" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -126,7 +126,7 @@
     <ScalarVariable name="thrust" valueReference="24" description="Thrust along d_thrust, F^P of (2.126) (0 when unstarted; negative: net drag)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="m_air" valueReference="25" description="Air mass flow through the engine" causality="output" variability="continuous">
+    <ScalarVariable name="m_air" valueReference="25" description="Air mass flow through the engine (0 when unstarted)" causality="output" variability="continuous">
       <Real unit="kg/s"/>
     </ScalarVariable>
     <ScalarVariable name="m_fuel" valueReference="26" description="Hydrogen mass flow burnt, f_st min(phi, phi_choke) m_air" causality="output" variability="continuous">
@@ -177,10 +177,10 @@
     <ScalarVariable name="u_e" valueReference="41" description="Velocity at the nozzle exit" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_choke" valueReference="42" description="Equivalence ratio that thermally chokes the combustor at this flight condition (0 when unstarted, 1000 when none does)" causality="output" variability="continuous">
+    <ScalarVariable name="phi_choke" valueReference="42" description="Equivalence ratio that thermally chokes the combustor at this flight condition (0 when the inlet or diffuser is unstarted, 1000 when none does)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="started" valueReference="43" description="1: the inlet and diffuser are started (supersonic throughout); 0: unstarted" causality="output" variability="continuous">
+    <ScalarVariable name="started" valueReference="43" description="1: started (supersonic throughout); 0: unstarted" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="choked" valueReference="44" description="1: the combustor is thermally choked (phi &gt;= phi_choke, heat addition limited to it)" causality="output" variability="continuous">
@@ -196,7 +196,7 @@
       <Unknown index="23" dependencies="13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="24" dependencies="13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="25" dependencies="13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="26" dependencies="13 14 15 16 18" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="27" dependencies="13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="28" dependencies="13 14 15 16" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="29" dependencies="13 14 15 16" dependenciesKind="dependent dependent dependent dependent"/>
@@ -214,7 +214,7 @@
       <Unknown index="41" dependencies="13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="42" dependencies="13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="43" dependencies="13 14 15 16 18" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="13 14 15 16 18" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="45" dependencies="13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>

@@ -23,6 +23,9 @@ States, not failures (every result is finite; the flags say which applies):
   < 1: the diffuser exit would have to be subsonic). The 1-D model has no solution then: the
   stations from the failing one on are reported as 0, and thrust, air and fuel flow are 0
   (an unstarted inlet spills its flow; the drag of the spillage is not modelled).
+  A fuel that cools the air instead (T03 < T02 from (2.122): a combustion efficiency near 0,
+  or a total temperature above H_f eta_c / c_p, 1e5 K for hydrogen) accelerates the supersonic
+  flow; cooled below the Rayleigh line's asymptote it has no 1-D solution either: unstarted.
 * *choked*: the heat release of phi would drive the combustor exit below Mach 1 (the right side
   of (2.123) above its value at M3 = 1). The heat addition is limited to the choking value: the
   combustor exit is at M3 = 1 with the total temperature of thermal choking, T03* = T02 /
@@ -61,7 +64,8 @@ __all__ = [
     "R_AIR", "Fuel", "HYDROGEN", "Engine", "ScramjetState", "area_mach_ratio",
     "supersonic_mach_from_area_ratio", "isentropic_duct", "rayleigh_parameter",
     "choking_total_temperature_ratio", "combustor_total_temperature_ratio",
-    "choking_equivalence_ratio", "rayleigh_exit_mach", "inlet_conditions", "scramjet",
+    "choking_equivalence_ratio", "rayleigh_exit_mach", "InletConditions", "inlet_conditions",
+    "scramjet",
 ]
 
 #: gas constant of air, J/(kg K): the 1976 U.S. Standard Atmosphere's R* / M0 (287.05)
@@ -278,7 +282,12 @@ def choking_equivalence_ratio(T02, mach2, fuel: Fuel = HYDROGEN, eta_c=1.0, gamm
 
 
 def _rayleigh_exit_kernel(m2, dT0_over_T2, g):
-    """Supersonic root of (2.123) and the choked mask; M3 = 1 where the heat chokes the duct."""
+    """Supersonic root of (2.123), the choked mask and the solvable mask.
+
+    M3 = 1 where the heat chokes the duct. Cooling (dT0_over_T2 < 0: (2.122) with a fuel that
+    releases less heat than its own mass takes up) accelerates the flow, M3 > M2; a supersonic
+    Rayleigh line cannot be cooled below its asymptote R(inf) = (gamma-1)/(2 gamma^2) (M3 would
+    be infinite): not solvable there (M3 = 1 as a placeholder)."""
     k = 0.5 * (g - 1.0)
     target = _rayleigh_kernel(m2, g) + m2 * m2 / (g * m2 * m2 + 1.0) ** 2 * dT0_over_T2
     r_star = 1.0 / (2.0 * (g + 1.0))
@@ -288,18 +297,20 @@ def _rayleigh_exit_kernel(m2, dT0_over_T2, g):
     # supersonic root is the larger one (R g^2 - k > 0 on the supersonic branch)
     disc = np.sqrt(np.maximum(1.0 - 2.0 * R * (g + 1.0), 0.0))
     a = R * g * g - k
-    with np.errstate(divide="ignore", invalid="ignore"):
-        x = np.where(a > 0.0, (1.0 - 2.0 * R * g + disc) / (2.0 * a), m2 * m2)
-    x = np.clip(np.where(np.isfinite(x), x, m2 * m2), 1.0, m2 * m2)
+    solvable = a > 0.0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        x = np.where(solvable, (1.0 - 2.0 * R * g + disc) / (2.0 * a), 1.0)
+    x = np.maximum(np.where(np.isfinite(x), x, 1.0), 1.0)
+    solvable &= x < 1e300
     for _ in range(3):  # Newton on R(x) = target: the closed form loses digits as a -> 0
         num = x * (1.0 + k * x)
         den = (1.0 + g * x) ** 2
         f = num / den - R
         df = ((1.0 + 2.0 * k * x) * (1.0 + g * x) - 2.0 * g * num) / ((1.0 + g * x) * den)
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             step = np.where(df < 0.0, f / df, 0.0)
-        x = np.clip(x - step, 1.0, m2 * m2)
-    return np.where(choked, 1.0, np.sqrt(x)), choked
+        x = np.maximum(np.where(np.isfinite(step), x - step, x), 1.0)
+    return np.where(choked | ~solvable, 1.0, np.sqrt(x)), choked, solvable
 
 
 def rayleigh_exit_mach(mach2, dT0_over_T2, gamma=GAMMA_AIR):
@@ -317,7 +328,7 @@ def rayleigh_exit_mach(mach2, dT0_over_T2, gamma=GAMMA_AIR):
     q = _at_least(dT0_over_T2, "dT0_over_T2", 0.0)
     g = _gamma(gamma)
     shape = np.broadcast_shapes(m.shape, q.shape, g.shape)
-    return _rayleigh_exit_kernel(*(np.broadcast_to(x, shape) for x in (m, q, g)))
+    return _rayleigh_exit_kernel(*(np.broadcast_to(x, shape) for x in (m, q, g)))[:2]
 
 
 def _rayleigh_static_ratios(m2, m3, g):
@@ -389,7 +400,8 @@ class ScramjetState(NamedTuple):
     T0: np.ndarray            #: (2, ...) total temperature at the combustor entry and exit, K
     u_exit: np.ndarray        #: nozzle exit velocity, m/s
     exit_area: np.ndarray     #: Ae = A_n A_d A1, m^2
-    phi_choke: np.ndarray     #: the equivalence ratio that chokes the combustor (inf: none)
+    phi_choke: np.ndarray     #: the equivalence ratio that chokes the combustor (inf: none; 0
+    #:                           where the inlet or the diffuser is unstarted)
     started: np.ndarray       #: bool
     choked: np.ndarray        #: bool: the heat addition was limited to the choking value
 
@@ -440,6 +452,7 @@ def scramjet(engine: Engine, mach, p_inf, T_inf, alpha, phi,
     # diffuser (2.121)
     m2, passes = _isentropic_duct_kernel(m1s, a_d, g)
     ok &= passes
+    duct_ok = ok.copy()                                # inlet and diffuser started
     t21, p21 = _static_ratios(m1s, m2, g)
     T2, p2 = T1s * t21, p1 * p21
     T02 = T1s * (1.0 + 0.5 * (g - 1.0) * m1s * m1s)    # adiabatic shocks and diffuser
@@ -450,8 +463,9 @@ def scramjet(engine: Engine, mach, p_inf, T_inf, alpha, phi,
     t0_ratio = _t0_ratio_kernel(T02, phi_burnt, fuel.heating_value, fuel.f_st, eta, cp)  # (2.122)
     t0_star = 1.0 / (2.0 * (g + 1.0) * _rayleigh_kernel(m2, g))
     t0_ratio = np.where(choked, t0_star, t0_ratio)  # exactly the choking value (round-off)
-    m3, _ = _rayleigh_exit_kernel(m2, (t0_ratio - 1.0) * T02 / T2, g)              # (2.123)
+    m3, _, solvable = _rayleigh_exit_kernel(m2, (t0_ratio - 1.0) * T02 / T2, g)    # (2.123)
     m3 = np.where(choked, 1.0, m3)
+    ok &= solvable
     T03 = T02 * t0_ratio
     p32, t32 = _rayleigh_static_ratios(m2, m3, g)                                 # (2.124)-(2.125)
     p3, T3 = p2 * p32, T2 * t32
@@ -469,11 +483,11 @@ def scramjet(engine: Engine, mach, p_inf, T_inf, alpha, phi,
     thrust = m_air * ((1.0 + f) * u_e - u_inf) + (pe - p_inf) * a_e - (p1 - p_inf) * a1
     zero = np.zeros(shape)
     keep = lambda x: np.where(ok, x, zero)  # noqa: E731  (0 where the engine is unstarted)
+    duct = lambda x: np.where(duct_ok, x, zero)  # noqa: E731  (0 where it fails by station 2)
     mach_st = np.stack([np.where(np.broadcast_to(inlet.started, shape), m1, 0.0),
-                        keep(m2), keep(m3), keep(me)])
-    p_st = np.stack([p1, keep(p2), keep(p3), keep(pe)])
-    T_st = np.stack([T1, keep(T2), keep(T3), keep(Te)])
+                        duct(m2), keep(m3), keep(me)])
+    p_st = np.stack([p1, duct(p2), keep(p3), keep(pe)])
+    T_st = np.stack([T1, duct(T2), keep(T3), keep(Te)])
     return ScramjetState(keep(thrust), keep(m_air), keep(f * m_air), mach_st, p_st, T_st,
-                         np.stack([keep(T02), keep(T03)]), keep(u_e),
-                         np.broadcast_to(a_e, shape).copy(), np.where(ok, phi_star, 0.0),
-                         ok, ok & choked)
+                         np.stack([duct(T02), keep(T03)]), keep(u_e),
+                         np.broadcast_to(a_e, shape).copy(), duct(phi_star), ok, ok & choked)

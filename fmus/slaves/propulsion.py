@@ -97,7 +97,8 @@ class Scramjet(HsvSlave):
                                    "(r_thrust x F), body axes")
         self.o_thrust = out("thrust", "N", every, "Thrust along d_thrust, F^P of (2.126) (0 "
                                                   "when unstarted; negative: net drag)")
-        self.o_mair = out("m_air", "kg/s", duct, "Air mass flow through the engine")
+        self.o_mair = out("m_air", "kg/s", every, "Air mass flow through the engine (0 when "
+                                                  "unstarted)")
         self.o_mfuel = out("m_fuel", "kg/s", every, "Hydrogen mass flow burnt, f_st min(phi, "
                                                     "phi_choke) m_air")
         self.o_station = {}
@@ -113,10 +114,10 @@ class Scramjet(HsvSlave):
         self.o_ue = out("u_e", "m/s", every, "Velocity at the nozzle exit")
         self.o_phistar = out("phi_choke", "1", duct,
                              "Equivalence ratio that thermally chokes the combustor at this "
-                             f"flight condition (0 when unstarted, {PHI_CHOKE_CAP:g} when none "
-                             "does)")
-        self.o_started = out("started", "1", duct, "1: the inlet and diffuser are started "
-                                                   "(supersonic throughout); 0: unstarted")
+                             "flight condition (0 when the inlet or diffuser is unstarted, "
+                             f"{PHI_CHOKE_CAP:g} when none does)")
+        self.o_started = out("started", "1", every, "1: started (supersonic throughout); 0: "
+                                                    "unstarted")
         self.o_choked = out("choked", "1", every, "1: the combustor is thermally choked (phi >= "
                                                   "phi_choke, heat addition limited to it)")
         self.freeze_interface()

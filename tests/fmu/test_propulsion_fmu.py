@@ -163,8 +163,10 @@ def test_declared_dependencies(built):
     deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
     flight = sorted(["Mach", "p_inf", "T_inf", "alpha"])
     assert deps["Mach_1"] == deps["T_1"] == flight
-    assert deps["Mach_2"] == deps["m_air"] == deps["started"] == sorted(flight + ["A_d"])
-    assert deps["thrust"] == deps["F[1]"] == deps["M[2]"] == sorted(flight + ["A_d", "phi"])
+    assert deps["Mach_2"] == deps["T0_2"] == deps["phi_choke"] == sorted(flight + ["A_d"])
+    every = sorted(flight + ["A_d", "phi"])
+    assert deps["thrust"] == deps["F[1]"] == deps["M[2]"] == deps["started"] == every
+    assert deps["m_air"] == deps["Mach_3"] == every
     assert all(d in names for ds in deps.values() for d in ds)
 
 

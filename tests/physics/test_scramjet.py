@@ -181,6 +181,24 @@ def test_ic3x_engine_holds_the_cruise_trim_thrust_below_choking():
     assert not s.choked
 
 
+def test_ic3x_fuel_flow_at_the_trim_thrust_burns_the_seeds_cruise_fuel():
+    """Seed 6.2.2: the cruise engine "consumes all non-reserve fuel linearly" over the 520 s,
+    926 km cruise (6.2.4), i.e. 375 - 307 = 68 kg (Table 5.3). Our engine at the cruise
+    condition, between the fully fuelled trim thrust (1,027 N) and the seed's end-of-cruise
+    thrust (958 N, Figure 6.15), burns its hydrogen at a rate that gives this within 10 %. Only
+    the thrust was sized (the inlet area); the fuel flow per newton (the specific impulse, about
+    810 s) follows from the cycle, so this checks the cycle against the seed's fuel budget; the
+    band allows for our choices of efficiency and area ratios, which the seed does not give."""
+    from scipy.optimize import brentq
+    s0 = _cruise(0.0)
+    flows = []
+    for thrust in (TRIM_FULL["thrust"], 958.0):
+        phi = brentq(lambda p: float(_cruise(p).thrust) - thrust, 0.0, float(s0.phi_choke))
+        flows.append(float(_cruise(phi).m_fuel))
+    burnt = 0.5 * sum(flows) * 520.0
+    assert burnt == pytest.approx(375.0 - 307.0, rel=0.10)
+
+
 @pytest.mark.parametrize("case", ["detached", "subsonic_freestream_turn", "diffuser_chokes",
                                   "separated_expansion"])
 def test_unstart_is_a_state_with_zero_thrust(case):
@@ -198,6 +216,24 @@ def test_unstart_is_a_state_with_zero_thrust(case):
     for field in s:
         assert np.all(np.isfinite(np.asarray(field, dtype=float)))
     assert np.all(s.mach[1:] == 0.0)
+
+
+def test_a_fuel_that_releases_no_heat_cools_and_accelerates_the_flow():
+    """eta_c = 0: (2.122) gives T03 = T02 / (1 + f) (the fuel's mass takes up heat), the
+    supersonic Rayleigh flow accelerates (M3 > M2) with p (1 + gamma M^2) kept; cooled past the
+    Rayleigh line's asymptote (a fuel-air ratio of order 1) there is no 1-D solution: unstarted,
+    with finite outputs and stations 1-2 still reported."""
+    cold = IC3X._replace(combustion_efficiency=0.0)
+    s = _cruise(0.8, engine=cold)
+    assert s.started and not s.choked and float(s.phi_choke) == np.inf
+    assert s.mach[2] > s.mach[1]
+    assert float(s.T0[1]) == pytest.approx(float(s.T0[0]) / (1.0 + sj.HYDROGEN.f_st * 0.8),
+                                           rel=1e-13)
+    mom = s.p * (1.0 + G * s.mach ** 2)
+    assert float(mom[2]) == pytest.approx(float(mom[1]), rel=1e-12)
+    s = _cruise(60.0, engine=cold)
+    assert not s.started and float(s.thrust) == 0.0 and s.mach[1] > 1.0 and s.mach[2] == 0.0
+    assert all(np.all(np.isfinite(np.asarray(f, dtype=float))) for f in s if f is not s.phi_choke)
 
 
 def test_moderate_negative_alpha_expands_on_the_first_ramp_and_runs():
