@@ -114,8 +114,9 @@ class Engine(NamedTuple):
 
 def _finite(x, name: str) -> np.ndarray:
     arr = np.asarray(x, dtype=float)
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite; got {arr.ravel()[~np.isfinite(arr.ravel())][0]!r}")
+    bad = ~np.isfinite(arr)
+    if np.any(bad):
+        raise ValueError(f"{name} must be finite; got {arr.ravel()[bad.ravel()][0]!r}")
     return arr
 
 
@@ -142,7 +143,9 @@ def _area_ratio_kernel(m, g):
 
 
 def area_mach_ratio(mach, gamma=GAMMA_AIR):
-    """Isentropic area ratio A/A* = (1/M) [2/(gamma+1) (1 + (gamma-1)/2 M^2)]^((gamma+1)/(2(gamma-1))).
+    """Isentropic area ratio A/A*,
+
+        A/A* = (1/M) [2/(gamma+1) (1 + (gamma-1)/2 M^2)]^((gamma+1)/(2(gamma-1))).
 
     (2.121) is this relation written between two stations: (A2/A*)^2 = A_d^2 (A1/A*)^2.
     """

@@ -25,11 +25,12 @@ from .base import FmuInputError, HsvSlave
 
 MACH_MAX = 20.0   # the top of the air-breathing hypersonic range; the inlet model's envelope
 P_MAX = 2.0e5     # Pa, twice sea-level pressure
-T_MIN, T_MAX = 1.0, 3000.0  # K
+T_MIN, T_MAX = 1.0, 3000.0  # K: wider than any flight freestream; the model is finite over it
 PHI_MAX = 1.0     # stoichiometric: (2.122) burns all the fuel, which a rich mixture cannot
 PHI_CHOKE_CAP = 1.0e3  # phi_choke reported when no equivalence ratio chokes (a fuel without heat)
 RAMP_MAX = 0.25 * np.pi  # rad: steeper ramps detach every shock (theta_max < 45.6 deg, gamma 1.4)
-# Start values of the flight inputs: Mach 6 at 22.9 km (the IC3X cruise, 1976 atmosphere)
+# Start values of the flight inputs: Mach 6 at 22.9 km (the IC3X cruise, 1976 atmosphere) at
+# the IC3X's rigid cruise trim angle of attack, 2.761 deg (builders/ic3x_flight.py TRIM_FULL)
 _MACH0, _P0, _T0, _ALPHA0 = 6.0, 3520.85, 219.47, 0.0482
 # station outputs: (suffix, station name)
 STATIONS = [("1", "inlet (behind the ramp and cowl shocks)"), ("2", "diffuser exit"),
