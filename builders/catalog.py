@@ -9,6 +9,7 @@ from .panel_datasets import aero_panel_dataset, resource_makers, struct_panel_da
 from .propulsion_datasets import engine
 from .struct_datasets import resource_maker as structure_maker
 from .thermal_rom.sample_case import sample_dataset as thermal_rom_sample
+from .thermal_vehicle.fin import rom_dataset as thermal_rom_fin
 
 # A flight condition inside every aero dataset's envelope: Mach 6 at 22.9 km (the IC3X cruise)
 _AERO_INPUTS = {"Mach": 6.0, "p_inf": 3168.0, "T_inf": 218.9, "rho_inf": 0.0504,
@@ -148,6 +149,16 @@ SPECS: dict[str, FmuSpec] = {
                         "temperatures out (builders/thermal_rom/sample_case.py).",
             make_resources=thermal_rom_sample, stop_time=37.5, step_size=0.125,
             example_inputs={"q[1]": -1.2e5, "q[5]": -6.0e4, "q[12]": -2.0e4}),
+        FmuSpec(
+            name="ThermalIc3xFin", module="slaves.thermal_rom", cls="ThermalRom",
+            description="POD thermal ROM (5 modes) of IC3X fin 1 (carbon-carbon with a 1 mm "
+                        "silica TPS; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the "
+                        "terminal phase after the 520 s cruise, coordinates about 293.15 K "
+                        "(StructIc3xFin's c), SVD-regression property ROM; the 36 HeatIc3xFin "
+                        "station fluxes in, wall, probe and extreme temperatures out "
+                        "(builders/thermal_vehicle/fin.py).",
+            make_resources=thermal_rom_fin, stop_time=37.5, step_size=0.1,
+            example_inputs={"q[1]": 4.0e5, "q[2]": 1.0e5, "q[20]": -2.0e4}),
     ]
 }
 

@@ -18,9 +18,10 @@ they share with the aero datasets are in :mod:`.component_bases`.
   6.2.7): the hybrid model (exact material part k_E(c), f(c) + SVD degree-2 regression of the
   geometric stiffness k_sigma(c); the best accuracy per cost of
   :func:`.structures.surrogates.study`) of the generalised stiffness and thermal load on this
-  same basis (free DOFs), over the synthetic fin thermal modes
-  (:func:`.structures.thermoelastic.synthetic_fin_basis`), trained on Latin-hypercube FE samples
-  with fixed seeds and validated on an independent set; its arrays are stored in
+  same basis (free DOFs), over the POD modes of the fin's thermal ROM (ThermalIc3xFin,
+  :func:`.thermal_vehicle.fin.structure_thermal_basis`: its ``c[1..r]`` are that ROM's
+  ``a[1..r]``), trained on Latin-hypercube FE samples of the ROM's training box with fixed
+  seeds and validated on an independent set; its arrays are stored in
   ``structure.npz`` with the prefix ``ts_`` (JSON metadata in ``ts_meta``, with the held-out
   errors), see :func:`ic3x_fin_thermal_surrogate`.
 * ``cruiser_elevon`` (displacement-driven sub-body, seed 5.1.2): the cruiser control surface's
@@ -56,8 +57,9 @@ CHOICES = {
                                  "aerodynamic damping)"),
     "thermal_training": ((50, 1, 30, 2), "samples, seed",
                          "chosen: 50 LHS training points (seed 1) and 30 held-out points (seed 2) "
-                         "of the five synthetic fin thermal coordinates over their ranges "
-                         "(thermoelastic.SYNTHETIC_FIN_RANGES); the study's sample size"),
+                         "of the fin thermal ROM's coordinates over its training box "
+                         "(thermal_vehicle.fin.structure_thermal_basis); the study's sample "
+                         "size"),
     "thermal_surrogate": ("hybrid: exact material part + SVD regression degree 2", "-",
                           "the best accuracy/cost of the surrogate study (about 1e-4 of the "
                           "output scale against about 1e-2 for smooth surrogates of the total "
@@ -115,7 +117,10 @@ def ic3x_fin_thermal_surrogate():
                                inplane=CHOICES["thermal_inplane_support"][0])
     if not np.array_equal(te.fixed, b["fixed"]):
         raise RuntimeError("the thermoelastic plate and the fin basis restrain different DOFs")
-    basis = th.synthetic_fin_basis(b["model"])
+    from .thermal_vehicle.fin import fin_mesh, structure_thermal_basis
+    if not np.array_equal(fin_mesh().plate.nodes, b["model"].nodes):
+        raise RuntimeError("the fin thermal ROM's columns are not on the fin basis' plate nodes")
+    basis = structure_thermal_basis()     # the ThermalIc3xFin ROM's modes: c = its a
     gen = th.GeneralisedThermoelastic(te, b["phi"], basis)
     n_train, seed_train, n_test, seed_test = CHOICES["thermal_training"][0]
     train = surrogates.make_samples(gen, n_train, seed_train)
@@ -220,5 +225,7 @@ def resource_maker(name: str) -> Callable[[Path], None]:
 def clear_caches():
     """Forget the bases and surrogates computed in this process (they are cached because the
     aero and structure datasets of one component share them)."""
+    from .thermal_vehicle import fin
     component_bases.clear_caches()
+    fin.clear_caches()        # the fin thermal ROM's basis, on which the surrogate is trained
     ic3x_fin_thermal_surrogate.cache_clear()

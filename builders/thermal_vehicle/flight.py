@@ -156,17 +156,20 @@ TERMINAL = _terminal()
 
 
 # ---------------------------------------------------------------------------- edge conditions
-class _Panels(NamedTuple):
-    vertices: np.ndarray
-    triangles: np.ndarray
+class ComponentPanels(NamedTuple):
+    """A component's panel mesh and its heating stations' wetted panels."""
+
+    mesh: object           # the PanelMesh (with its hinges), buried root faces included
     indicator: object      # (S, T) sparse: the stations' wetted panels
     station_names: list
+    station_panels: list   # per station: its wetted triangles (indices into mesh.triangles)
 
 
 @lru_cache(maxsize=None)
-def _panels(component: str) -> _Panels:
+def component_panels(component: str) -> ComponentPanels:
     """The component's aero-dataset mesh and its heating stations (the wetted panels only, as
-    :func:`hsv_cosim.builders.aero_datasets.make_dataset` keeps them)."""
+    :func:`hsv_cosim.builders.aero_datasets.make_dataset` keeps them; the buried fin root faces
+    stay in the mesh but belong to no station)."""
     if component not in COMPONENTS:
         raise ValueError(f"component must be one of {COMPONENTS}, not {component!r}")
     ds = DATASETS[component]
@@ -176,21 +179,21 @@ def _panels(component: str) -> _Panels:
     panels = [np.setdiff1d(st.triangles, buried) for st in stations]
     # the aero dataset keeps the station's triangles in their mesh order
     panels = [st.triangles[np.isin(st.triangles, p)] for st, p in zip(stations, panels)]
-    return _Panels(mesh.vertices, mesh.triangles, pa.station_indicator(panels, mesh.n_triangles),
-                   [st.name for st in stations])
+    return ComponentPanels(mesh, pa.station_indicator(panels, mesh.n_triangles),
+                           [st.name for st in stations], panels)
 
 
 def station_names(component: str) -> list:
     """The component's heating-station names, in the aero and heating FMUs' order."""
-    return list(_panels(component).station_names)
+    return list(component_panels(component).station_names)
 
 
 def station_edge_conditions(component: str, point: FlightPoint):
     """``(p_e, T_e, M_e, V_e)``, arrays over the component's stations, at flight ``point``:
     what the component's aero FMU publishes there (rigid, undeflected, shock-expansion)."""
-    p = _panels(component)
+    p = component_panels(component)
     a_inf = np.sqrt(GAMMA * R_AIR * point.T_inf)
-    lo = pa.loads(p.vertices, p.triangles, mach=point.mach, p_inf=point.p_inf,
+    lo = pa.loads(p.mesh.vertices, p.mesh.triangles, mach=point.mach, p_inf=point.p_inf,
                   alpha=point.alpha, beta=point.beta, method=pa.SHOCK_EXPANSION, a_inf=a_inf,
                   gamma=GAMMA)
     edge = pa.station_conditions(p.indicator, lo.geometry.areas, lo.p_ratio, lo.T_ratio,
@@ -273,9 +276,9 @@ class StationFlux:
         return self.heating(t, T_face).q_w
 
     def dq_dT(self, t: float, T_face, h: float = 0.01) -> np.ndarray:
-        """dq/dT_w per face by a central difference of ``h`` kelvin."""
+        """dq/dT_w per face by a forward difference of ``h`` kelvin (Newton's tangent only)."""
         T = np.asarray(T_face, float)
-        return (self(t, T + h) - self(t, T - h)) / (2.0 * h)
+        return (self(t, T + h) - self(t, T)) / h
 
 
 def station_flux(component: str, history: FlightHistory, t: float, T_w) -> np.ndarray:
@@ -287,3 +290,45 @@ def station_flux(component: str, history: FlightHistory, t: float, T_w) -> np.nd
     return ht.station_heating(stations, *station_edge_conditions(component, fp), T_w,
                               p_inf=fp.p_inf, T_inf=fp.T_inf, V_inf=fp.V_inf,
                               **CHOICES["heating_parameters"][0]).q_w
+
+
+def heated_flight(mesh, faces, face_station, component: str, history: FlightHistory, T0,
+                  times, scheme: str = "cn", dt: float | None = None, tol: float = 1e-4,
+                  flux: str = "linearised"):
+    """The FE conduction of ``mesh`` (:class:`hsv_cosim.builders.thermal.ThermalMesh`) along
+    ``history``: the wall ``faces`` (an (f, k) node array) take the heating FMU's flux of their
+    station ``face_station`` (:class:`StationFlux`), adiabatic elsewhere; from ``T0`` at the
+    history's start, snapshots at ``times`` (the first at the start). ``scheme``/``dt``/``tol``
+    (K): :func:`hsv_cosim.builders.thermal.solve_transient`.
+
+    ``flux="implicit"``: the flux at each face's end-of-step temperature, Newton with the
+    flux's tangent. Newton cannot converge where the heating law jumps in T_w, which it does at
+    the fin's leading edge: :func:`hsv_cosim.fmus.physics.heating_stagnation.swept_leading_edge`
+    flips the sign of its combination discontinuously when the cylinder and strip fluxes have
+    opposite signs (up to 80 kW/m^2 at about 1008 K in the terminal phase). So by default
+    (``"linearised"``) each snapshot interval is one step whose flux is linearised about the
+    faces' temperatures at its start, q(T) = q(T_0) + dq/dT(T_0) (T - T_0), at the step's mid
+    time: the law is evaluated only there, the step stays implicit in the flux's dependence on
+    T_w (stable: an explicit flux is unstable at 0.1 s on the 1 mm TPS under leading-edge
+    heating), and the error is second order in the step where the law is smooth.
+    Returns ``(t, T (k, nodes), law)``."""
+    from ..thermal import Flux, solve_transient
+    faces = np.asarray(faces)
+    law = StationFlux(component, history, face_station)
+    if flux == "implicit":
+        t, T = solve_transient(mesh, T0, times, [Flux(faces, law, dq_dT=law.dq_dT)],
+                               scheme=scheme, dt=dt, tol=tol)
+        return t, T, law
+    if flux != "linearised":
+        raise ValueError(f"flux must be 'linearised' or 'implicit', not {flux!r}")
+    times = np.asarray(times, float)
+    out = np.empty((len(times), mesh.n_nodes))
+    out[0] = np.broadcast_to(np.asarray(T0, float), (mesh.n_nodes,))
+    for i in range(1, len(times)):
+        t0, t1, T = times[i - 1], times[i], out[i - 1]
+        tm, Tf0 = 0.5 * (t0 + t1), T[faces].mean(axis=1)
+        q0, dq0 = law(tm, Tf0), law.dq_dT(tm, Tf0)
+        step = Flux(faces, lambda t, Tf: q0 + dq0 * (Tf - Tf0), dq_dT=lambda t, Tf: dq0)
+        out[i] = solve_transient(mesh, T, [t1], [step], scheme=scheme, dt=dt, tol=tol, t0=t0,
+                                 newton="modified")[1][0]
+    return times.copy(), out, law
