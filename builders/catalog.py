@@ -10,6 +10,7 @@ from .propulsion_datasets import engine
 from .struct_datasets import resource_maker as structure_maker
 from .thermal_rom.sample_case import sample_dataset as thermal_rom_sample
 from .thermal_vehicle.fin import rom_dataset as thermal_rom_fin
+from .thermal_vehicle.body import body_dataset as thermal_rom_body
 
 # A flight condition inside every aero dataset's envelope: Mach 6 at 22.9 km (the IC3X cruise)
 _AERO_INPUTS = {"Mach": 6.0, "p_inf": 3168.0, "T_inf": 218.9, "rho_inf": 0.0504,
@@ -159,6 +160,16 @@ SPECS: dict[str, FmuSpec] = {
                         "(builders/thermal_vehicle/fin.py).",
             make_resources=thermal_rom_fin, stop_time=37.5, step_size=0.1,
             example_inputs={"q[1]": 4.0e5, "q[2]": 1.0e5, "q[20]": -2.0e4}),
+        FmuSpec(
+            name="ThermalIc3xBody", module="slaves.thermal_rom", cls="ThermalRom",
+            description="POD thermal ROM of the IC3X body (tungsten ballast, silica TPS, "
+                        "Ti-6Al-4V skin, steel casing; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) "
+                        "trained on the terminal phase after the 520 s cruise, coordinates "
+                        "about 293.15 K, SVD-regression property ROM; the 153 HeatIc3xBody "
+                        "station fluxes in, wall, probe and extreme temperatures out "
+                        "(builders/thermal_vehicle/body.py).",
+            make_resources=thermal_rom_body, stop_time=37.5, step_size=0.1,
+            example_inputs={"q[1]": 4.0e5, "q[20]": 2.0e4, "q[100]": 1.0e4}),
     ]
 }
 

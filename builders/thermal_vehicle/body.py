@@ -54,6 +54,9 @@ from hsv_cosim.builders.heating_datasets import component_stations
 from hsv_cosim.builders.aero_datasets import DATASETS
 from hsv_cosim.builders.component_bases import vehicle_mesh
 from hsv_cosim.builders.structures import materials as mt
+from hsv_cosim.builders.thermal_rom import pod, property_roms
+from hsv_cosim.builders.thermal_rom.galerkin import GalerkinProjection
+from hsv_cosim.builders.thermal_rom.rom_dataset import RomOutputs, write_rom_dataset
 
 from . import flight
 
@@ -87,6 +90,21 @@ CHOICES = {
                      "6.2.4: it allows larger steps than the fins)"),
     "terminal_dt": (0.5, "s", "chosen: Crank-Nicolson steps and snapshots every 0.5 s over "
                               "the 37.5 s terminal phase (76 snapshots with t = 0)"),
+    "energy_tol": (1e-6, "-", "chosen: the fewest POD modes of the terminal snapshots whose "
+                              "relative energy lost (2.77) is at most 1e-6"),
+    "box_margin": (0.1, "-", "chosen: the training box is the terminal snapshots' coordinate "
+                             "range widened by 10 % of its width on each side (as the sample "
+                             "case's)"),
+    "training": ((256, 1, 128, 2), "samples, seed",
+                 "chosen: 256 LHS training points (seed 1), 128 held-out points (seed 2)"),
+    "probes": ({"stagnation point (ballast nose tip)": (0.0, 0.0, 0.0),
+                "ballast core on the axis, 0.1 m": (0.1, 0.0, 0.0),
+                "windward fore-body bond line, 0.5 m": (0.5, 90.0, "bond"),
+                "mid-body bond line (windward), 1.78 m": (1.78, 90.0, "bond"),
+                "casing inner face (windward), 2.25 m": (2.25, 90.0, "casing"),
+                "tail OML (windward), 3.4 m": (3.4, 90.0, "oml")},
+               "(m from the nose, azimuth deg from +y toward +z (90: windward, the lower "
+               "side), radius)", "chosen: where the seed's Figures 6.21-6.24 narrative looks"),
     "newton": ((1e-3, "modified"), "K, -",
                "chosen: Newton stops at max |dT| < 1 mK; modified Newton (factors kept while it "
                "contracts: one factorisation of this 3-D mesh costs ~0.3 s); the tangent "
@@ -317,3 +335,110 @@ def fe_terminal():
     n = int(round(flight.TERMINAL.t[-1] / dt))
     times = np.linspace(0.0, n * dt, n + 1)
     return _solve(flight.TERMINAL, fe_cruise()[1][-1], times, "cn")
+
+
+# --------------------------------------------------------------------------- the thermal ROM
+def _assemble(T):
+    """C, K at nodal temperatures clipped to the materials' tables (200-2000 K): the property
+    ROMs' training box reaches combinations of the coordinates whose fields leave them."""
+    return thermal.assemble(mesh(), np.clip(T, *mt.T_THERMAL_RANGE))
+
+
+@lru_cache(maxsize=4)
+def basis(n_modes: int | None = None) -> pod.PodBasis:
+    """The POD basis of the terminal-phase snapshots about the structures' reference T_REF
+    (293.15 K: a = 0 is the unheated structure), truncated by (2.77) at ``energy_tol`` (or to
+    ``n_modes``)."""
+    _, T, _ = fe_terminal()
+    return pod.pod(T.T, T_ref=mt.T_REF, energy_tol=CHOICES["energy_tol"][0], n_modes=n_modes)
+
+
+def training_box(b: pod.PodBasis) -> tuple[np.ndarray, np.ndarray]:
+    """The terminal snapshots' coordinate range widened by ``box_margin`` of its width."""
+    lo, hi = b.coordinate_range()
+    pad = CHOICES["box_margin"][0] * (hi - lo)
+    return lo - pad, hi + pad
+
+
+@lru_cache(maxsize=4)
+def projection(n_modes: int | None = None) -> GalerkinProjection:
+    return GalerkinProjection(_assemble, basis(n_modes))
+
+
+@lru_cache(maxsize=4)
+def property_selection(n_modes: int | None = None, methods=("svd", "ls")):
+    """Trained and selected property ROMs (:func:`.property_roms.fit_candidates`) on the
+    training box's Latin-hypercube samples, tested on an independent set."""
+    g = projection(n_modes)
+    lo, hi = training_box(g.basis)
+    n_train, s_train, n_test, s_test = CHOICES["training"][0]
+    return property_roms.fit_candidates(g.samples(n_train, s_train, lo, hi),
+                                        g.samples(n_test, s_test, lo, hi), methods=methods)
+
+
+def _probe_nodes(m) -> np.ndarray:
+    """The node nearest each probe of :data:`CHOICES` (``bond``: the TPS/skin interface,
+    ``casing``: the casing's inner face, ``oml``: the surface, 0: the axis)."""
+    out = []
+    for x, az, where in CHOICES["probes"][0].values():
+        d = shell_depths(x)
+        r = {"bond": ic3x.radius(x) - d[CHOICES["tps_cells"][0][0]], "oml": ic3x.radius(x),
+             "casing": ic3x.radius(x) - d[-1] - casing_thickness()}.get(where, 0.0)
+        x = max(x, ic3x.nose_tangency()["x_tip"])
+        p = np.array([-x, r * np.cos(np.radians(az)), r * np.sin(np.radians(az))])
+        out.append(int(np.argmin(np.linalg.norm(m.nodes - p, axis=1))))
+    return np.array(out)
+
+
+def outputs(m) -> RomOutputs:
+    """Stations (their faces' mean temperature, unit-flux loads), probes and material nodes."""
+    faces = station_faces(m)
+    outer = m.faces["outer"]
+    weights = np.zeros((len(faces), m.n_nodes))
+    for n, f in enumerate(faces):            # mean of the faces' temperatures (mean of nodes)
+        np.add.at(weights[n], outer[f].ravel(), 1.0 / outer[f].size)
+    loads = np.column_stack([thermal.boundary_flux_vector(m, f"station{n + 1}", 1.0)
+                             for n in range(len(faces))])
+    stations, _, _ = body_stations()
+    groups = [np.unique(m.elements[m.material == i]) for i in range(len(MATERIALS))]
+    return RomOutputs([st.name for st in stations], weights, loads,
+                      list(CHOICES["probes"][0]), _probe_nodes(m),
+                      [f"{label} ({mat.name})" for label, mat in MATERIALS], groups)
+
+
+def body_dataset(path):
+    """``thermal_rom.npz`` of the ThermalIc3xBody FMU: the POD basis, the best SVD property
+    ROM, the 153 stations; ``a_init`` the projection of the field at the end of the cruise."""
+    from pathlib import Path
+    g = projection()
+    return write_rom_dataset(Path(path) / "thermal_rom.npz", "ic3x_body", g.basis,
+                             property_selection().best["svd"].model, outputs(mesh()),
+                             g.basis.project(fe_terminal()[1][0]), CHOICES["terminal_dt"][0])
+
+
+def rom_terminal(model=None, n_modes: int | None = None, window: float = 0.1):
+    """The ROM over the terminal phase coupled to the heating law as the system couples the
+    ROM and HeatIc3xBody FMUs: in every coupling ``window`` (s) the stations' flux at their ROM
+    wall temperatures of the window's start (explicit coupling; held over the window, at its
+    midpoint time), Crank-Nicolson on the generalised system with property ROM ``model``
+    (None: the exact Galerkin properties). Returns the nodal temperatures at the FE snapshot
+    times (k, nodes)."""
+    from hsv_cosim.fmus.physics import thermal_rom as tr
+    g = projection(n_modes)
+    t, T_fe, _ = fe_terminal()
+    out = outputs(mesh())
+    S, F = out.station_weights @ g.basis.phi, g.load(out.flux_loads)
+    q = flight.StationFlux("ic3x_body", flight.TERMINAL)
+    props = g.properties if model is None else \
+        (lambda a: tr.unpack_properties(model.predict(a), g.n))
+    a = [g.basis.project(T_fe[0])]
+    history, now = (), a[0]
+    for k in range(len(t) - 1):
+        n = max(1, int(np.ceil((t[k + 1] - t[k]) / window - 1e-9)))
+        h = (t[k + 1] - t[k]) / n
+        for j in range(n):
+            f = F @ q(t[k] + (j + 0.5) * h, g.basis.T_ref + S @ now)
+            step = tr.advance(now, f, h, h, props, history=history)
+            now, history = step.a, step.history
+        a.append(now)
+    return g.basis.reconstruct(np.array(a).T).T
