@@ -73,34 +73,27 @@ def n_monomials(nx, degree):
 
 @lru_cache(maxsize=64)
 def _feature_plan(nx, degree):
-    """For each degree d >= 1: the column range [start, stop) of its terms in
-    :func:`monomial_terms`, the term each extends (its first d-1 variables, of degree d-1) and
-    the variable it multiplies by (computed once per (nx, degree): an FMU evaluates the features
-    every fixed-point iteration, and one fancy-indexing product per degree replaces a Python
-    loop over the terms)."""
+    """(p, max(degree, 1)) indices: row q lists the variables of term q of
+    :func:`monomial_terms`, padded with ``nx`` (the column of ones that :func:`poly_features`
+    appends). Computed once per (nx, degree): an FMU evaluates the features every fixed-point
+    iteration, and one gather and one product replace a Python loop over the terms."""
     terms = monomial_terms(nx, degree)
-    index = {t: q for q, t in enumerate(terms)}
-    plan = []
-    for d in range(1, int(degree) + 1):
-        cols = [q for q, t in enumerate(terms) if len(t) == d]   # contiguous: terms go by degree
-        plan.append((cols[0], cols[-1] + 1,
-                     np.array([index[terms[q][:-1]] for q in cols], dtype=np.intp),
-                     np.array([terms[q][-1] for q in cols], dtype=np.intp)))
-    return tuple(plan)
+    plan = np.full((len(terms), max(int(degree), 1)), nx, dtype=np.intp)
+    for q, t in enumerate(terms):
+        plan[q, :len(t)] = t
+    return plan
 
 
 def poly_features(z, degree):
     """(m, p) complete-polynomial features of the rows of z (m, nx)."""
     z = np.atleast_2d(np.asarray(z, float))
     m, nx = z.shape
-    plan = _feature_plan(nx, int(degree))
-    F = np.empty((m, n_monomials(nx, int(degree))))
-    F[:, 0] = 1.0
-    # build degree by degree: a term of degree d = (its first d-1 variables) * last variable
-    # (the same single product per term as term by term: bit-identical features)
-    for start, stop, parents, variables in plan:
-        F[:, start:stop] = F[:, parents] * z[:, variables]
-    return F
+    ones = np.empty((m, nx + 1))
+    ones[:, :nx] = z
+    ones[:, nx] = 1.0
+    # each monomial multiplied left to right, ((z_i z_j) z_k) 1 1: the same products in the
+    # same order as building a term from its first d-1 variables (bit-identical features)
+    return ones[:, _feature_plan(nx, int(degree))].prod(axis=2)
 
 
 def box_scale(c, lower, upper):

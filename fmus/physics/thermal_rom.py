@@ -35,10 +35,9 @@ vector is laid out by :func:`pack_properties`: the row-major upper triangles of 
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 import math
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import numpy as np
 
@@ -138,8 +137,7 @@ def extrapolated_start(a0: np.ndarray, dt: float, history: History) -> np.ndarra
     return a0 + (v1 + (v1 - v2) * ((h1 + dt) / (h1 + h2))) * dt
 
 
-@dataclass(frozen=True)
-class Advance:
+class Advance(NamedTuple):
     """What :func:`advance` did over one interval: the coordinates reached, the last substeps'
     increments and lengths (the next call's ``history``), the most fixed-point iterations any
     substep took, and the number of substeps (more than planned when some were halved)."""
@@ -209,8 +207,18 @@ def field(ref: np.ndarray, modes: np.ndarray, a: np.ndarray) -> np.ndarray:
     return ref + modes @ a
 
 
-def extremes(node_ref: np.ndarray, node_modes: np.ndarray, groups: list[np.ndarray],
-             a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(min, max) of the reconstructed nodal temperatures over each node group (materials)."""
-    T = field(node_ref, node_modes, a)
-    return (np.array([T[g].min() for g in groups]), np.array([T[g].max() for g in groups]))
+class GroupExtremes:
+    """(min, max) of the reconstructed nodal temperatures ``ref + node_modes @ a`` over each
+    node group (the materials; a node may belong to several): the groups' rows are gathered
+    once, so an evaluation is one product and two ``reduceat`` (it runs at every FMU step)."""
+
+    def __init__(self, node_modes: np.ndarray, groups: list[np.ndarray]):
+        sizes = [len(g) for g in groups]
+        if not groups or min(sizes) == 0:
+            raise ValueError(f"every node group needs a node (sizes {sizes})")
+        self.modes = np.asarray(node_modes, float)[np.concatenate(groups)]
+        self.starts = np.cumsum([0] + sizes[:-1])
+
+    def __call__(self, ref: float, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        T = field(ref, self.modes, a)
+        return np.minimum.reduceat(T, self.starts), np.maximum.reduceat(T, self.starts)

@@ -69,7 +69,10 @@ class ThermalRom(HsvSlave):
                                 f"{n} to {tr.n_property_outputs(n)}")
         st.n, st.T_ref, st.a_init = n, d.T_ref, d.a_init
         st.lower, st.upper = d.lower, d.upper
-        st.node_modes, st.groups = d.node_modes, d.material_node_lists()
+        try:
+            st.extremes = tr.GroupExtremes(d.node_modes, d.material_node_lists())
+        except ValueError as e:
+            raise FmuInputError(f"the materials of {d.FILE}: {e}") from None
         st.station_modes, st.flux_modes, st.probe_modes = (d.station_modes, d.flux_modes,
                                                            d.probe_modes)
         real = self.real
@@ -152,7 +155,7 @@ class ThermalRom(HsvSlave):
 
     def _write_outputs(self, a):
         st, r = self.static, self.r
-        t_min, t_max = tr.extremes(st.T_ref, st.node_modes, st.groups, a)
+        t_min, t_max = st.extremes(st.T_ref, a)
         if not t_min.min() > 0.0:
             raise FmuInputError(f"the temperature field has a minimum of {t_min.min()!r} K, "
                                 "not a positive absolute temperature (coordinates "
@@ -161,11 +164,15 @@ class ThermalRom(HsvSlave):
         r[self.o_wall] = tr.field(st.T_ref, st.station_modes, a)
         r[self.o_probe] = tr.field(st.T_ref, st.probe_modes, a)
         r[self.o_min], r[self.o_max] = t_min, t_max
-        box = se.box_check(a, st.lower, st.upper)
-        r[self.o_excess] = box.scaled_distance
-        self.b[self.o_flag] = not box.inside
-        if not box.inside and not self.warned:
-            self.log(f"thermal mode coordinates {box.message([f'a[{j + 1}]' for j in range(st.n)])}"
-                     " of the property ROM: C_r, K_r are held at the nearest trained point "
-                     "(extrapolated, the seed found, the solution diverges)", Fmi2Status.warning)
-        self.warned = not box.inside
+        inside = bool(np.all(st.lower <= a) and np.all(a <= st.upper))   # the common case
+        self.b[self.o_flag] = not inside
+        r[self.o_excess] = 0.0
+        if not inside:
+            box = se.box_check(a, st.lower, st.upper)
+            r[self.o_excess] = box.scaled_distance
+            if not self.warned:
+                names = [f"a[{j + 1}]" for j in range(st.n)]
+                self.log(f"thermal mode coordinates {box.message(names)} of the property ROM: "
+                         "C_r, K_r are held at the nearest trained point (extrapolated, the "
+                         "seed found, the solution diverges)", Fmi2Status.warning)
+        self.warned = not inside
