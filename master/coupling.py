@@ -134,6 +134,15 @@ class Engine:
         self.lvs = {g: self.x0.copy() for g in self.groups}  # values at the window start
         self.win = {g: (0.0, 1.0) for g in self.groups}
         self._saved_states: dict[tuple[str, str], object] = {}
+        # per group, its ancestors whose windows start when its own does (nearest first): the
+        # chain of single-substep groups above it; their saved states are its own (see _holder)
+        self._same_start = {}
+        for g in self.groups.values():
+            chain, a = [], g
+            while a.substeps == 1 and a.name in self.parent_of:
+                a = self.parent_of[a.name]
+                chain.append(a)
+            self._same_start[g.name] = chain
         self.stats: WindowStats | None = None
         self.rollback = True
 
@@ -171,7 +180,7 @@ class Engine:
         # treated as listed in end_inputs
         self.end_members = {name for name, comp in self.components.items()
                             if getattr(comp.build, "input_timing", None) is InputTiming.END}
-        self.in_vec, self.in_blocks = {}, {}
+        self.in_vec, self.in_blocks, self.sched_pos = {}, {}, {}
         coupled = {g: set() for g in self.groups}
         for name, comp in self.components.items():
             mine = [ln for ln in self.links if ln.end_element == name]
@@ -179,7 +188,12 @@ class Engine:
             if len(set(dsts)) != len(dsts):
                 dup = sorted({d for d in dsts if dsts.count(d) > 1})
                 raise ValueError(f"inputs {dup} of {name} have more than one source")
-            self.in_vec[name] = comp.vector(dsts)
+            # scheduled inputs (never connected: Simulation refuses both) ride in the same
+            # vector: one fmi2SetReal per component and step
+            scheduled = list(dict.fromkeys(sc.variable for sc in self.schedules.get(name, ())))
+            self.in_vec[name] = comp.vector(dsts + scheduled)
+            self.sched_pos[name] = [(sc, len(dsts) + scheduled.index(sc.variable))
+                                    for sc in self.schedules.get(name, ())]
             blocks: dict[tuple, list] = {}
             takes_end = name in self.end_members
             for pos, ln in enumerate(mine):
@@ -254,9 +268,11 @@ class Engine:
                 elif not end:  # a window average is already the mean over the window
                     v = np.where(b.averaged, v, 0.5 * (start + v))
             vec.values[b.pos] = b.factor * v + b.offset
+        if self.sched_pos[name]:
+            ts = t + (1.0 if end else self.sched_frac[name]) * h
+            for sched, k in self.sched_pos[name]:  # in order: a later schedule of one input wins
+                vec.values[k] = sched.value(ts)
         self.components[name].set(vec)
-        for sched in self.schedules.get(name, ()):
-            sched.apply(self.components[name], t + (1.0 if end else self.sched_frac[name]) * h)
 
     def _read_outputs(self, name: str, into: np.ndarray):
         into[self.out_idx[name]] = self.components[name].get(self.out_vec[name])
@@ -308,14 +324,28 @@ class Engine:
         return warnings
 
     # ---------------------------------------------------------------- stepping
+    def _holder(self, group: Group) -> Group:
+        """The group under whose name the FMU states below ``group`` at the start of its window
+        are saved: the topmost iterated group (or the root, which :meth:`step` saves for
+        rollback) among ``group`` and its ancestors whose windows start when ``group``'s does.
+        In that chain every window starts from the same FMU states (a subgroup's members step
+        only inside it), so one save per window serves every level of a nested iteration."""
+        holder = group
+        for a in self._same_start[group.name]:
+            if a.iterated or (a is self.plan.root and self.rollback):
+                holder = a
+        return holder
+
     def _save(self, group: Group):
         for name in group.leaves():  # keyed by group too: nested iterated groups save their own
             key = (group.name, name)
             self._saved_states[key] = self.components[name].get_state(self._saved_states.get(key))
 
-    def _restore(self, group: Group):
+    def _restore(self, group: Group, holder: Group | None = None):
+        """The states below ``group`` as ``holder`` (default: ``group``) saved them."""
+        key = (holder or group).name
         for name in group.leaves():
-            self.components[name].set_state(self._saved_states[(group.name, name)])
+            self.components[name].set_state(self._saved_states[(key, name)])
 
     def _snapshot(self, group: Group):
         """Signal values, the accelerators' reused history and the predictors' points of every
@@ -460,7 +490,9 @@ class _ImplicitWindow:
         eng, g, C = self.engine, self.group, self.C
         lv, lv0 = eng.lv[g.name], eng.lv0[g.name]
         acc = eng.acc[g.name]
-        eng._save(g)
+        holder = eng._holder(g)
+        if holder is g and not (g is eng.plan.root and eng.rollback):  # else saved already
+            eng._save(g)
         snap = eng._snapshot(g)
         start = lv[C].copy()
         pred = eng.pred.get(g.name)
@@ -476,7 +508,7 @@ class _ImplicitWindow:
             worst = float(np.max(err / tol)) if C.size else 0.0
             if worst <= 1.0:
                 break
-            eng._restore(g)
+            eng._restore(g, holder)
             eng._load(snap, iterating=g.name)  # this group's own iteration history goes on
             x = acc.next(x, gx)
         else:

@@ -79,8 +79,8 @@ def instrument(components) -> dict:
 
 
 def run(stop: float, shift: bool, fmu_dirs, csv: Path, interval: float | None,
-        predictor: bool | None):
-    sc = load_scenario(SCENARIO, fmu_dirs=fmu_dirs)
+        predictor: bool | None, scenario: Path = SCENARIO):
+    sc = load_scenario(scenario, fmu_dirs=fmu_dirs)
     sc.experiment["stop"] = stop
     if interval:
         sc.experiment["output_interval"] = interval
@@ -151,13 +151,15 @@ def main(argv=None):
     ap.add_argument("--csv", type=Path, default=REPO / "results" / "bench_ic3x_doublet.csv")
     ap.add_argument("--compare", type=Path)
     ap.add_argument("--interval", type=float, help="output interval (default the scenario's)")
+    ap.add_argument("--scenario", type=Path, default=SCENARIO,
+                    help="another copy of the doublet scenario (an older checkout's)")
     ap.add_argument("--no-predictor", action="store_true",
                     help="the groups' first iterate without the predictor")
     args = ap.parse_args(argv)
     dirs = [Path(d) for d in args.fmu_dir] + [REPO / "build" / "fmus"]
     ref = machine_reference()
     wall, summary, stats = run(args.stop, args.shift, dirs, args.csv, args.interval,
-                               False if args.no_predictor else None)
+                               False if args.no_predictor else None, args.scenario)
     report(args.stop, wall, summary, stats, ref)
     if args.compare:
         compare(args.csv, args.compare)

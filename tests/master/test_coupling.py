@@ -162,6 +162,65 @@ def test_the_linear_predictor_saves_iterations_not_accuracy(test_fmus, nested):
     assert np.abs(lin - hold).max() <= tol * max(1.0, np.abs(hold).max())
 
 
+def _counted(comp, counts):
+    """Count ``comp``'s FMI calls by kind into ``counts[kind]`` and ``counts[name, kind]``."""
+    for method in ("set", "do_step", "get_state", "set_state"):
+        fn = getattr(comp, method)
+
+        def counted(*a, _fn=fn, _keys=(method, (comp.name, method)), **kw):
+            for k in _keys:
+                counts[k] = counts.get(k, 0) + 1
+            return _fn(*a, **kw)
+        setattr(comp, method, counted)
+
+
+def _nested_run(test_fmus, share_states: bool):
+    """The oscillator's loop inside an outer loop with a lag driven by x1 and a scheduled
+    second lag: (final state, FMI calls by kind, windows)."""
+    from hsv_cosim.master.coupling import Engine
+    from hsv_cosim.master.run import Schedule
+    kw = dict(acceleration=IQNILS(reuse=2), max_iterations=100)
+    plan = iterated([iterated(["m1", "m2"], 1e-10, name="inner", **kw), "lag", "lag2"], 1e-10,
+                    **kw)
+    comps = {"m1": Component("m1", test_fmus["Mass"]),
+             "m2": Component("m2", test_fmus["CoupledMass"]),
+             "lag": Component("lag", test_fmus["FirstOrderLag"]),
+             "lag2": Component("lag2", test_fmus["FirstOrderLag"])}
+    counts = {}
+    holder = Engine._holder
+    if not share_states:  # every iterated level saves the states itself, as before issue 13
+        Engine._holder = lambda self, g: g
+    try:
+        with Simulation(comps, LINKS + [Connection("m1", "x", "lag", "u")], plan,
+                        Experiment(0.0, 1.0, 0.05), start_values={"m1": {"x0": 1.0}},
+                        schedules=[Schedule("lag2", "u", [0.0, 1.0], [0.0, 2.0], "linear")]) as sim:
+            sim.initialize()
+            for c in comps.values():
+                _counted(c, counts)
+            sim.run()
+            state = np.r_[final_state(sim), *(comps[n].get(comps[n].vector(["y"]))
+                                              for n in ("lag", "lag2"))]
+            return state, counts, sim.k
+    finally:
+        Engine._holder = holder
+
+
+def test_one_state_save_per_window_and_one_set_per_step(test_fmus):
+    """Nested iterated groups saving the FMU states once per window (the outer level's save
+    serves the inner loop, whose windows start from the same states) give bit-identical
+    results with fewer saves: one per FMU per window; a scheduled input rides in the same
+    fmi2SetReal as the connected ones: one set per component and step."""
+    shared, calls, windows = _nested_run(test_fmus, True)
+    own, calls_own, _ = _nested_run(test_fmus, False)
+    np.testing.assert_array_equal(shared, own)
+    assert calls["get_state"] == 4 * windows
+    assert calls_own["get_state"] > calls["get_state"]
+    assert calls["set_state"] == calls_own["set_state"]
+    # m2 (mean inputs, feedthrough force) is set again with end values after its step
+    assert calls["set"] == calls["do_step"] + calls["m2", "do_step"]
+    assert calls["lag2", "set"] == calls["lag2", "do_step"]
+
+
 def test_gauss_seidel_order_from_connections(test_fmus):
     """GaussSeidel(auto=True) steps m2 (whose force output depends on its inputs) after m1, its
     producer."""
