@@ -8,15 +8,15 @@ comes from. The fuel is hydrogen in both (:data:`hsv_cosim.fmus.physics.scramjet
 
 * **AFRL cruiser** (seed 5.1.3, Figure 5.7, whose dimensions are not in the text): the flow path
   of the cruiser's outer mold line, :mod:`.geometry.cruiser` (Bolender-Doman double-ramp inlet
-  6.2 deg and 10.2 deg, cowl lip 0.6 m below the second ramp across the 6 m width, nozzle exit
-  face 0.9 m high), thrust along the engine axis (parallel to the cowl: body x) through the
-  middle of the nozzle exit face.
+  6.2 deg and 10.2 deg, cowl lip 0.6 m below the second ramp across the 6 m width, the exhaust
+  expanding on the aftbody ramp to the trailing edge), thrust along the engine axis (parallel
+  to the cowl: body x) through the middle of the internal nozzle's exit face.
 * **IC3X** (seed 5.2, 6.2.2.2): "a scramjet propulsion system is assumed to maintain the cruise
   conditions, no flow path geometry is defined". The engine here is the cruiser's design
   (combustor entry near Mach 2.9, about 650-700 K) on one 10 deg compression ramp, sized so
   that it holds our rigid cruise trim, 1,027 N at Mach 6, 22.9 km, angle of attack 2.76 deg
   (:data:`..ic3x_flight.TRIM_FULL`), at an equivalence ratio of 0.25, about 80 % of the one
-  that chokes its combustor there; thrust along the axis of symmetry, as the seed applies it
+  that chokes its combustor there, with an internal nozzle (area ratio 3); thrust along the axis of symmetry, as the seed applies it
   (6.2.2.2), so it has no moment about the centre of gravity.
 """
 from __future__ import annotations
@@ -29,12 +29,20 @@ from .ic3x_flight import IC3X_CG
 
 _D = math.radians
 
+_CRUISER_A_D = 0.5
+
+
+def _cruiser_nozzle_area_ratio(diffuser_area_ratio: float) -> float:
+    """Ae/A3 of the cruiser: the plume between the cowl line and the trailing edge over the
+    combustor, (z_te - z_cowl) / (A_d h_inlet) (the width cancels)."""
+    P = cruiser.profile()
+    return (P["z_t"] - P["z_c"]) / (diffuser_area_ratio * cruiser.CHOICES["inlet_height"][0])
+
+
 #: name -> (value, why); shared by both engines unless an engine sets its own
 COMMON = {
     "eta_c": (0.9, "combustion efficiency of (2.122); chosen, the seed gives none"),
     "gamma": (1.4, "air as a calorically perfect gas, as the seed's 2.9.1 assumes"),
-    "nozzle_area_ratio": (3.0, "Ae/A3; the cruiser's nozzle exit face (0.9 m x 6 m) over its "
-                               "combustor (A_d x 0.6 m x 6 m); the IC3X takes the same"),
     "d_thrust": ((1.0, 0.0, 0.0), "thrust along body x: the engine axis of both vehicles"),
 }
 
@@ -46,8 +54,14 @@ CHOICES = {
                          "cowl lip 0.6 m below the second ramp (builders/geometry/cruiser.py)"),
         "inlet_width": (cruiser.CHOICES["body_width"][0],
                         "the full body width, 6 m (builders/geometry/cruiser.py)"),
-        "A_d": (0.5, "diffuser area ratio; chosen so that the combustor entry is near Mach 2.9 "
-                     "and 670 K at Mach 6, 26 km (the seed's Table 6.1 condition)"),
+        "A_d": (_CRUISER_A_D, "diffuser area ratio; chosen so that the combustor entry is near "
+                              "Mach 2.9 and 670 K at Mach 6, 26 km (the seed's Table 6.1 "
+                              "condition)"),
+        "nozzle_area_ratio": (_cruiser_nozzle_area_ratio(_CRUISER_A_D),
+                              "Ae/A3 with the nozzle exit at the trailing edge: the exhaust "
+                              "expands on the aftbody ramp (seed 5.1), so the 1-D nozzle ends "
+                              "between the cowl line and the trailing edge, 3.88 m high across "
+                              "the 6 m width, over the combustor's A_d x 0.6 m x 6 m: 12.9"),
     },
     "ic3x": {
         "ramps": ((_D(10.0),), "one compression ramp; chosen (the seed defines no flow path)"),
@@ -56,6 +70,8 @@ CHOICES = {
         "inlet_width": (0.2, "chosen: A1 is a third of the body's 0.10 m^2 frontal area"),
         "A_d": (0.6, "diffuser area ratio; chosen: combustor entry near Mach 2.9, 650 K at "
                      "Mach 6, 22.9 km, as the cruiser's"),
+        "nozzle_area_ratio": (3.0, "Ae/A3; chosen: an internal nozzle whose exit, 0.065 m^2, "
+                                   "fits in the body's 0.10 m^2 base"),
     },
 }
 

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="PropCruiser" guid="{d525bce0-a130-5279-9e0c-4e5ed553201c}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+657b893cccdf" description="Thrust of the AFRL ISR cruiser scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
+<fmiModelDescription fmiVersion="2.0" modelName="PropCruiser" guid="{e30f3c2b-25b3-f6c1-df02-0bed488194fb}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+657b893cccdf" description="Thrust of the AFRL ISR cruiser scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="PropCruiser" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -64,7 +64,7 @@
       <Real start="6" unit="m" min="0.001" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="nozzle_area_ratio" valueReference="4" description="Nozzle exit over combustor area A_n = Ae/A3 (2.121)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" min="1.0" max="1000.0"/>
+      <Real start="12.93423698996288" min="1.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_c" valueReference="5" description="Combustion efficiency of (2.122)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.9" min="0.0" max="1.0"/>
