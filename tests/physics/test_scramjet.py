@@ -2,10 +2,11 @@
 and the conservation laws.
 
 Independent reference: pygasflow 1.4 (the test extras; its own isentropic, Rayleigh and oblique
-shock relations, solved by its own root finders). Tolerances: 1e-10 relative where both sides
-are closed forms or converged iterations at double precision (the observed differences are
-1e-14-1e-12: pygasflow's root finders stop at about 1e-12); conservation laws to 1e-12
-(round-off of a chain of a few dozen operations).
+shock relations, solved by its own root finders). Tolerances: 1e-12 relative between closed
+forms; 1e-10 (1e-9 for the Rayleigh exit Mach number) where pygasflow inverts a relation with
+its own root finder, which stops short of double precision; conservation laws to 1e-12
+(round-off of a chain of a few dozen operations). The seed's own numbers: the IC3X's cruise
+thrust and fuel budget (seed 6.2.2, Table 5.3, Figure 6.15).
 """
 from __future__ import annotations
 
