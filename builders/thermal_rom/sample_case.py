@@ -48,7 +48,10 @@ CHOICES = {
                                                             "exposed end, cells graded towards it"),
     "T0": (1260.0, "K", "seed 6.3.6: a uniform 1260 K start"),
     "duration": (37.5, "s", "seed 6.3.6: the terminal phase"),
-    "fe_dt": (0.125, "s", "chosen: FE Crank-Nicolson step (300 steps); ROM step the same"),
+    "fe_dt": (0.125, "s", "chosen: FE Crank-Nicolson step (300 steps); ROM step the same "
+                          "(a 0.5 s ROM step keeps the final RMSE against the FE at 0.142 K "
+                          "but raises the largest RMSE of the run, at 0.5 s, from 0.27 to "
+                          "1.44 K)"),
     "snapshots": (150, "-", "chosen: one snapshot every 0.25 s"),
     "n_modes": (5, "-", "seed 6.3: 5 POD modes"),
     "box_margin": (0.1, "-", "chosen: the training box is the snapshots' coordinate range "

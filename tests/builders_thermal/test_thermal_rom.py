@@ -80,6 +80,24 @@ def test_rom_with_constant_properties_matches_fe():
 
 
 # ------------------------------------------------------------------- property ROMs (seed 6.3)
+def test_poly_features_are_the_monomials_bit_for_bit():
+    """The property ROMs' features (surrogate_eval.poly_features, evaluated every fixed-point
+    iteration of the FMU) are exactly the products of each term's variables taken left to
+    right, in the order of monomial_terms, for every degree the trainers use (0-6)."""
+    from functools import reduce
+    from hsv_cosim.fmus.physics import surrogate_eval as se
+    rng = np.random.default_rng(5)
+    for nx in (1, 3, 5):
+        z = rng.uniform(-1.5, 1.5, (4, nx))
+        for degree in range(7):
+            terms = se.monomial_terms(nx, degree)
+            ref = np.array([[reduce(lambda p, v: p * row[v], t, 1.0) for t in terms]
+                            for row in z])
+            got = se.poly_features(z, degree)
+            assert got.shape == (4, se.n_monomials(nx, degree)) and np.array_equal(got, ref)
+            assert np.array_equal(se.poly_features(z[0], degree), ref[:1])
+
+
 def test_property_rom_held_out_errors_and_selection():
     """Every candidate's held-out normalised L-inf error is stated; the selection per method
     and overall is the smallest; the best SVD and least-squares models are accurate to 1 % of
