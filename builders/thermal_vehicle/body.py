@@ -54,7 +54,7 @@ from hsv_cosim.builders.heating_datasets import component_stations
 from hsv_cosim.builders.aero_datasets import DATASETS
 from hsv_cosim.builders.component_bases import vehicle_mesh
 from hsv_cosim.builders.structures import materials as mt
-from hsv_cosim.builders.thermal_rom import pod, property_roms
+from hsv_cosim.builders.thermal_rom import chain, pod
 from hsv_cosim.builders.thermal_rom.galerkin import GalerkinProjection
 from hsv_cosim.builders.thermal_rom.rom_dataset import RomOutputs, write_rom_dataset
 
@@ -338,12 +338,6 @@ def fe_terminal():
 
 
 # --------------------------------------------------------------------------- the thermal ROM
-def _assemble(T):
-    """C, K at nodal temperatures clipped to the materials' tables (200-2000 K): the property
-    ROMs' training box reaches combinations of the coordinates whose fields leave them."""
-    return thermal.assemble(mesh(), np.clip(T, *mt.T_THERMAL_RANGE))
-
-
 @lru_cache(maxsize=4)
 def basis(n_modes: int | None = None) -> pod.PodBasis:
     """The POD basis of the terminal-phase snapshots about the structures' reference T_REF
@@ -355,55 +349,44 @@ def basis(n_modes: int | None = None) -> pod.PodBasis:
 
 def training_box(b: pod.PodBasis) -> tuple[np.ndarray, np.ndarray]:
     """The terminal snapshots' coordinate range widened by ``box_margin`` of its width."""
-    lo, hi = b.coordinate_range()
-    pad = CHOICES["box_margin"][0] * (hi - lo)
-    return lo - pad, hi + pad
+    return chain.training_box(b, CHOICES["box_margin"][0])
 
 
 @lru_cache(maxsize=4)
 def projection(n_modes: int | None = None) -> GalerkinProjection:
-    return GalerkinProjection(_assemble, basis(n_modes))
+    """The exact generalised properties on :func:`basis` (at fields clipped to the tables)."""
+    return GalerkinProjection(chain.clipped_assembler(mesh()), basis(n_modes))
 
 
 @lru_cache(maxsize=4)
 def property_selection(n_modes: int | None = None, methods=("svd", "ls")):
-    """Trained and selected property ROMs (:func:`.property_roms.fit_candidates`) on the
-    training box's Latin-hypercube samples, tested on an independent set."""
+    """Trained and selected property ROMs on the training box's Latin-hypercube samples."""
     g = projection(n_modes)
-    lo, hi = training_box(g.basis)
-    n_train, s_train, n_test, s_test = CHOICES["training"][0]
-    return property_roms.fit_candidates(g.samples(n_train, s_train, lo, hi),
-                                        g.samples(n_test, s_test, lo, hi), methods=methods)
+    return chain.select_property_rom(g, training_box(g.basis), CHOICES["training"][0], methods)
 
 
-def _probe_nodes(m) -> np.ndarray:
-    """The node nearest each probe of :data:`CHOICES` (``bond``: the TPS/skin interface,
-    ``casing``: the casing's inner face, ``oml``: the surface, 0: the axis)."""
-    out = []
-    for x, az, where in CHOICES["probes"][0].values():
+def _probe_nodes(m) -> dict:
+    """{probe: the node nearest it} for the probes of :data:`CHOICES` (``bond``: the TPS/skin
+    interface, ``casing``: the casing's inner face, ``oml``: the surface, 0: the axis)."""
+    out = {}
+    for name, (x, az, where) in CHOICES["probes"][0].items():
         d = shell_depths(x)
         r = {"bond": ic3x.radius(x) - d[CHOICES["tps_cells"][0][0]], "oml": ic3x.radius(x),
              "casing": ic3x.radius(x) - d[-1] - casing_thickness()}.get(where, 0.0)
         x = max(x, ic3x.nose_tangency()["x_tip"])
         p = np.array([-x, r * np.cos(np.radians(az)), r * np.sin(np.radians(az))])
-        out.append(int(np.argmin(np.linalg.norm(m.nodes - p, axis=1))))
-    return np.array(out)
+        out[name] = int(np.argmin(np.linalg.norm(m.nodes - p, axis=1)))
+    return out
 
 
-def outputs(m) -> RomOutputs:
-    """Stations (their faces' mean temperature, unit-flux loads), probes and material nodes."""
-    faces = station_faces(m)
-    outer = m.faces["outer"]
-    weights = np.zeros((len(faces), m.n_nodes))
-    for n, f in enumerate(faces):            # mean of the faces' temperatures (mean of nodes)
-        np.add.at(weights[n], outer[f].ravel(), 1.0 / outer[f].size)
-    loads = np.column_stack([thermal.boundary_flux_vector(m, f"station{n + 1}", 1.0)
-                             for n in range(len(faces))])
+@lru_cache(maxsize=1)
+def outputs() -> RomOutputs:
+    """Stations (the area mean of their faces, unit-flux loads), probes and material nodes."""
+    m = mesh()
     stations, _, _ = body_stations()
-    groups = [np.unique(m.elements[m.material == i]) for i in range(len(MATERIALS))]
-    return RomOutputs([st.name for st in stations], weights, loads,
-                      list(CHOICES["probes"][0]), _probe_nodes(m),
-                      [f"{label} ({mat.name})" for label, mat in MATERIALS], groups)
+    return chain.wall_outputs(m, m.faces["outer"], face_station(m),
+                              [st.name for st in stations], _probe_nodes(m),
+                              [f"{label} ({mat.name})" for label, mat in MATERIALS])
 
 
 def body_dataset(path):
@@ -412,33 +395,25 @@ def body_dataset(path):
     from pathlib import Path
     g = projection()
     return write_rom_dataset(Path(path) / "thermal_rom.npz", "ic3x_body", g.basis,
-                             property_selection().best["svd"].model, outputs(mesh()),
+                             property_selection().best["svd"].model, outputs(),
                              g.basis.project(fe_terminal()[1][0]), CHOICES["terminal_dt"][0])
 
 
-def rom_terminal(model=None, n_modes: int | None = None, window: float = 0.1):
-    """The ROM over the terminal phase coupled to the heating law as the system couples the
-    ROM and HeatIc3xBody FMUs: in every coupling ``window`` (s) the stations' flux at their ROM
-    wall temperatures of the window's start (explicit coupling; held over the window, at its
-    midpoint time), Crank-Nicolson on the generalised system with property ROM ``model``
-    (None: the exact Galerkin properties). Returns the nodal temperatures at the FE snapshot
-    times (k, nodes)."""
+def rom_terminal(model=None, n_modes: int | None = None, window: float = 0.1) -> np.ndarray:
+    """The ROM over the terminal phase coupled to the heating law as the system couples it to
+    HeatIc3xBody (:func:`.chain.heated_rom_run`: per coupling ``window`` the stations' flux at
+    their wall temperatures of the window's start), with property ROM ``model`` (None: the
+    exact Galerkin properties). Explicit coupling needs short windows here: 0.25 s diverges
+    (the TPS surface's radiative time constant is ~0.3 s). Returns the nodal temperatures at
+    the FE snapshot times (k, nodes)."""
     from hsv_cosim.fmus.physics import thermal_rom as tr
     g = projection(n_modes)
     t, T_fe, _ = fe_terminal()
-    out = outputs(mesh())
-    S, F = out.station_weights @ g.basis.phi, g.load(out.flux_loads)
-    q = flight.StationFlux("ic3x_body", flight.TERMINAL)
+    per = max(1, int(np.ceil((t[1] - t[0]) / window - 1e-9)))
+    fine = np.linspace(t[0], t[-1], per * (len(t) - 1) + 1)
     props = g.properties if model is None else \
         (lambda a: tr.unpack_properties(model.predict(a), g.n))
-    a = [g.basis.project(T_fe[0])]
-    history, now = (), a[0]
-    for k in range(len(t) - 1):
-        n = max(1, int(np.ceil((t[k + 1] - t[k]) / window - 1e-9)))
-        h = (t[k + 1] - t[k]) / n
-        for j in range(n):
-            f = F @ q(t[k] + (j + 0.5) * h, g.basis.T_ref + S @ now)
-            step = tr.advance(now, f, h, h, props, history=history)
-            now, history = step.a, step.history
-        a.append(now)
-    return g.basis.reconstruct(np.array(a).T).T
+    a = chain.heated_rom_run(g.basis, props, outputs(), flight.StationFlux("ic3x_body",
+                                                                          flight.TERMINAL),
+                             g.basis.project(T_fe[0]), fine, fine[1] - fine[0])
+    return g.basis.reconstruct(a[::per].T).T
