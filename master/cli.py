@@ -84,6 +84,18 @@ def _cmd_run(args) -> int:
     return 0
 
 
+def _cmd_check(args) -> int:
+    from . import system_check
+    path = Path(args.system)
+    dirs = [Path(d) for d in args.fmu_dir] + [default_fmu_dir()]
+    if path.suffix.lower() == ".toml":
+        findings = system_check.check_scenario(path, dirs)
+    else:
+        findings = system_check.check(path, dirs)
+    print(system_check.report(findings))
+    return 1 if any(f.severity == "error" for f in findings) else 0
+
+
 def _cmd_export_ssp(args) -> int:
     from . import ssp
     system = ssp.read_system(Path(args.system))
@@ -168,6 +180,16 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=_cmd_run)
 
+    c = sub.add_parser("check", help="check a system (.ssd, .ssp) or a scenario (its system, plan "
+                                     "and start values) against its FMUs before a run: units, "
+                                     "causality, undriven inputs, limits, builds, rollback; "
+                                     "exit 1 on an error")
+    c.add_argument("system", metavar="SYSTEM", type=lambda s: str(scenario_path(s)),
+                   help=".ssd, .ssp, a scenario (TOML) or the name of a shipped scenario")
+    c.add_argument("--fmu-dir", action="append", default=[],
+                   help=f"folder to look for FMUs in (repeatable; then {_BUILD_DEFAULT})")
+    c.set_defaults(func=_cmd_check)
+
     e = sub.add_parser("export-ssp", help="write a self-contained .ssp archive (FMUs inside)")
     e.add_argument("system", metavar="SYSTEM", help=".ssd file, .ssp archive or folder")
     e.add_argument("out", metavar="OUT.ssp")
@@ -195,7 +217,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 #: the argument each command is about: named in a message that does not name a file itself
-_SUBJECT = {"info": "fmu", "run": "scenario", "plot": "results", "nesc": "fmu",
+_SUBJECT = {"info": "fmu", "run": "scenario", "check": "system", "plot": "results", "nesc": "fmu",
             "export-ssp": "system"}
 
 BAD_INPUT = (KeyError, ValueError, OSError, zipfile.BadZipFile)  # ValueError: also our
