@@ -8,8 +8,9 @@ they share with the aero datasets are in :mod:`.component_bases`.
   generalised forces drive it directly; frequencies, modal damping, and the mode shapes at the
   four fin attachment points (translation of the fin root point on the body surface, rotation of
   the section) for the interface loads and the root motion of the sub-bodies; and its thermal
-  model (``ts_*``): the exact k(c), f(c) of the body beam over three synthetic thermal
-  coordinates (:mod:`.structures.body_thermal`).
+  model (``ts_*``): the exact k(c), f(c) of the body beam over the POD modes of the body's
+  thermal ROM (ThermalIc3xBody: its ``c[1..r]`` are that ROM's ``a[1..r]``,
+  :func:`.thermal_vehicle.body.structure_patterns`, :mod:`.structures.body_thermal`).
 * ``ic3x_fin`` (displacement-driven sub-body): the IC3X fin plate model with the root band as the
   restrained DOFs, tied rigidly to the root point (the hinge at the root): the six restrained
   coordinates are the root point's translation and rotation in body axes. The elastic basis is
@@ -83,10 +84,12 @@ def ic3x_body_dataset(path: Path) -> Path:
     rot = np.broadcast_to(ms.phi[rot_dofs][None], (len(fins), 3, ms.phi.shape[1]))
     omega = 2.0 * np.pi * ms.freq_hz
     from .structures import body_thermal
-    thermal = body_thermal.material_parts(model, ms.phi)   # k(c), f(c) on these modes, exact
+    from .thermal_vehicle.body import structure_patterns
+    patterns = structure_patterns(model)          # c = the ThermalIc3xBody ROM's a
+    thermal = body_thermal.material_parts(model, ms.phi, patterns)   # k(c), f(c), exact
     return FreeBodyDataset(
-        name="ic3x_body", thermal=_thermal_model(thermal, body_thermal.COORDINATES,
-                                                 body_thermal.DESCRIPTIONS),
+        name="ic3x_body", thermal=_thermal_model(thermal, patterns.coordinates,
+                                                 patterns.descriptions),
         omega=omega, zeta=np.full(len(omega), CHOICES["modal_damping"][0]),
         attachment_names=np.array(fins), attachment_points=points,
         attachment_shapes=np.concatenate([trans, rot], axis=1),  # (attachment, 6, mode)

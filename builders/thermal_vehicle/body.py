@@ -417,3 +417,21 @@ def rom_terminal(model=None, n_modes: int | None = None, window: float = 0.1) ->
                                                                           flight.TERMINAL),
                              g.basis.project(T_fe[0]), fine, fine[1] - fine[0])
     return g.basis.reconstruct(a[::per].T).T
+
+
+def structure_patterns(model):
+    """The StructIc3xBody beam ``model``'s view of this ROM's modes
+    (:func:`hsv_cosim.builders.structures.body_thermal.section_patterns`: per beam element the
+    skin's or the ballast's mean and the skin's z-gradient of each mode), so that its ``c[j]``
+    is the ROM's ``a[j]``; the box is the ROM's training box widened to hold a = 0 (the
+    unheated structure, where systems that leave c unconnected sit)."""
+    from hsv_cosim.builders.structures import body_thermal
+    b = basis()
+    lo, hi = training_box(b)
+    names = [f"pod{j + 1}" for j in range(b.n_modes)]
+    pt = body_thermal.section_patterns(model, mesh(), b.phi, b.T_ref, np.minimum(lo, 0.0),
+                                       np.maximum(hi, 0.0), SKIN, BALLAST, names)
+    return type(pt)(pt.mid, pt.diff, pt.lower, pt.upper, pt.coordinates,
+                    {nm: f"ThermalIc3xBody a[{j + 1}]: the coordinate of the body thermal "
+                         f"ROM's POD mode {j + 1} about 293.15 K (builders/thermal_vehicle/"
+                         "body.py)" for j, nm in enumerate(names)})

@@ -80,8 +80,11 @@ def _thermal_surrogate(d):
 
 _MODEL_CACHE = 32  # distinct thermal states whose reduced models are kept
 # declared limit of a thermal mode coordinate (a temperature amplitude): far outside every
-# training range and above the melting point of every structural material of Klock (2017)
-C_MAX = 1.0e4  # K
+# training range. The coordinates of a thermal ROM's orthonormal POD modes scale with the square
+# root of its FE node count times the temperature rise (the IC3X body's a[1] is about -4.4e4 K at
+# the end of the cruise: 4,087 nodes ~1000 K above 293 K), so the bound is 1e6 K, not a melting
+# point
+C_MAX = 1.0e6  # K
 # bounds on the load and motion inputs: far beyond anything a vehicle structure carries (1e12 N is
 # a hundred million tonnes-force), far inside the double range, so that a step that accepts them
 # cannot leave an overflowing level in the three-level history that poisons every later step
