@@ -20,9 +20,9 @@ training box (the nearest trained point), never extrapolated. The seed found tha
 extrapolated properties make the solution diverge, and so did we: after one step of 1e6 W/m^2
 fluxes the polynomial's C_r, K_r, far outside the box, stopped the fixed point converging, and
 every later step was refused. Holding the properties at the box's edge is what a material table
-does outside its range; the temperatures stay a solution of a heat equation with
-positive-definite C_r, K_r (bounded, converging), only with properties that are no longer those
-of the temperature field. ``out_of_range`` flags it, ``range_excess`` says how far (in box
+does outside its range; the coordinates stay a solution of a generalised heat equation whose
+capacity and conductivity are those of a trained (physical) field, so the loop converges and
+the solution stays bounded, only with properties that are no longer those of the actual field. ``out_of_range`` flags it, ``range_excess`` says how far (in box
 widths), and a warning is logged once per excursion.
 
 Outputs: the modal coordinates ``a``, the wall temperature at every station and the temperature
