@@ -10,7 +10,8 @@ other exception; the suite's FMI export library turns it into ``fmi2Error`` with
 keeps the instance usable. ``do_step`` returns ``False`` only to ask for a smaller step
 (``fmi2Discard``, DESIGN section 4.4).
 
-Everything in ``self.__dict__`` is FMU state and is deep-copied by ``_get_fmu_state``, except the
+Everything in ``self.__dict__`` is FMU state and is copied by ``_get_fmu_state`` (independently,
+without ``copy.deepcopy`` for what slaves hold: see ``_copy_value``), except the
 interface bookkeeping named in ``_NOT_STATE``, the value indices a slave keeps in attributes named
 ``k_*`` (inputs, parameters) and ``o_*`` (outputs), and the read-only data it puts in
 ``self.static`` (meshes, ROM matrices loaded from ``resources/``): forgetting to list a new
@@ -19,6 +20,7 @@ attribute can therefore never give a wrong rollback, only a slower one.
 from __future__ import annotations
 
 import copy
+import dataclasses
 import functools
 import os
 import pickle
@@ -48,21 +50,40 @@ _STATE_MAGIC = b"HSVSTATE1"
 _IMMUTABLE = (int, float, bool, str, bytes, type(None), np.generic)
 
 
+def _copy_value(v):
+    """An independent copy of one state value without ``copy.deepcopy`` (its memo and dispatch
+    cost tens of microseconds on the structures' time levels): arrays copied, immutable scalars,
+    frozen dataclasses and tuples of immutables shared, lists, tuples and dicts copied element
+    by element, the slaves' (non-frozen) state dataclasses by their own ``copy()`` (which must
+    return an independent copy: the physics' time-level classes do) or field by field; anything
+    else deep-copied."""
+    if isinstance(v, np.ndarray):
+        return v.copy()
+    if isinstance(v, _IMMUTABLE):
+        return v
+    t = type(v)
+    if t is list:
+        return [_copy_value(e) for e in v]
+    if t is tuple:
+        return v if all(isinstance(e, _IMMUTABLE) for e in v) else tuple(map(_copy_value, v))
+    if t is dict:
+        return {k: _copy_value(e) for k, e in v.items()}
+    params = getattr(t, "__dataclass_params__", None)
+    if params is not None:
+        if params.frozen:
+            return v
+        if "copy" in t.__dict__:  # a state class that says how to copy itself (independently)
+            return v.copy()
+        out = copy.copy(v)
+        for f in dataclasses.fields(v):
+            setattr(out, f.name, _copy_value(getattr(v, f.name)))
+        return out
+    return copy.deepcopy(v)
+
+
 def _copy_state(d: dict) -> dict:
-    """A deep copy of a state dict, fast for what slaves hold: arrays are copied directly,
-    immutable scalars and frozen dataclasses (of immutable fields) shared, the rest deep-copied."""
-    out = {}
-    for k, v in d.items():
-        if isinstance(v, np.ndarray):
-            out[k] = v.copy()
-        elif isinstance(v, _IMMUTABLE) or getattr(getattr(v, "__dataclass_params__", None),
-                                                  "frozen", False):
-            out[k] = v
-        elif type(v) is list and all(isinstance(e, _IMMUTABLE) for e in v):
-            out[k] = list(v)
-        else:
-            out[k] = copy.deepcopy(v)
-    return out
+    """A deep copy of a state dict, fast for what slaves hold (:func:`_copy_value`)."""
+    return {k: _copy_value(v) for k, v in d.items()}
 
 
 class _Plan(NamedTuple):
