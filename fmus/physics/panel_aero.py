@@ -26,6 +26,29 @@ METHODS = {NEWTONIAN: "modified Newtonian", SHOCK_EXPANSION: "shock-expansion + 
            PISTON: "third-order piston theory"}
 
 
+_ONES3 = np.ones(3)
+
+
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a x b`` over the last axis of shape-(..., 3) arrays, broadcast: the arithmetic of
+    ``np.cross`` (the same bits) without its axis handling, which costs it twice this on the
+    arrays of a fin or a control surface."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    out = np.empty(np.broadcast(a, b).shape)
+    out[..., 0] = a1 * b2 - a2 * b1
+    out[..., 1] = a2 * b0 - a0 * b2
+    out[..., 2] = a0 * b1 - a1 * b0
+    return out
+
+
+def column_sum(a: np.ndarray) -> np.ndarray:
+    """The sum of the rows of an (n, k) array as one matrix-vector product: ``a.sum(axis=0)``
+    reduces along the short strided axis, 20 times slower on a body's panel forces (equal to
+    round-off: another order of the additions)."""
+    return np.ones(len(a)) @ a
+
+
 class PanelGeometry(NamedTuple):
     centroids: np.ndarray  # (T, 3)
     normals: np.ndarray    # (T, 3) outward unit normals
@@ -36,9 +59,9 @@ def triangle_geometry(vertices: np.ndarray, triangles: np.ndarray) -> PanelGeome
     """Centroids, outward unit normals and areas of counter-clockwise (seen from outside)
     triangles."""
     a, b, c = (vertices[triangles[:, k]] for k in range(3))
-    cross = np.cross(b - a, c - a)
-    twice_area = np.linalg.norm(cross, axis=1)
-    return PanelGeometry((a + b + c) / 3.0, cross / twice_area[:, None], 0.5 * twice_area)
+    n = cross(b - a, c - a)
+    twice_area = np.sqrt((n * n) @ _ONES3)
+    return PanelGeometry((a + b + c) / 3.0, n / twice_area[:, None], 0.5 * twice_area)
 
 
 def wind_axes(alpha: float, beta: float) -> np.ndarray:
@@ -62,7 +85,7 @@ def rodrigues(points: np.ndarray, origin: np.ndarray, axis: np.ndarray, angle: f
     """Rotate ``points`` by ``angle`` about the line through ``origin`` along unit ``axis``."""
     r = points - origin
     c, s = np.cos(angle), np.sin(angle)
-    return origin + r * c + np.cross(axis, r) * s + np.outer(r @ axis, axis) * (1.0 - c)
+    return origin + r * c + cross(axis, r) * s + (r @ axis)[:, None] * axis * (1.0 - c)
 
 
 def panel_pressure(method: int, mach: float, theta: np.ndarray, w_over_a: np.ndarray,
@@ -117,8 +140,8 @@ def loads(vertices: np.ndarray, triangles: np.ndarray, *, mach: float, p_inf: fl
         w = np.einsum("ij,ij->i", v_c, geo.normals) / a_inf
     p, T, M, regime = panel_pressure(method, mach, theta, w, gamma)
     f = -((p - 1.0) * p_inf * geo.areas)[:, None] * geo.normals
-    force = f.sum(axis=0)
-    moment = np.cross(geo.centroids - ref_point, f).sum(axis=0)
+    force = column_sum(f)
+    moment = column_sum(cross(geo.centroids - ref_point, f))
     return Loads(force, moment, f, p, T, M, regime, geo)
 
 

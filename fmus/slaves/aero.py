@@ -243,11 +243,11 @@ class AeroSurface(HsvSlave):
         if st.n_root:  # the root's rigid motion, exactly a rigid motion of the deflected surface
             A, det, j = st.mount, st.mount_det, n_el
             lever = x - st.root_p
-            x += A @ eta[j:j + 3] + np.cross(det * (A @ eta[j + 3:j + 6]), lever)
-            vel += A @ etadot[j:j + 3] + np.cross(det * (A @ etadot[j + 3:j + 6]), lever)
-        vel += np.cross(r[self.k_omega], x - ref)
+            x += A @ eta[j:j + 3] + pa.cross(det * (A @ eta[j + 3:j + 6]), lever)
+            vel += A @ etadot[j:j + 3] + pa.cross(det * (A @ etadot[j + 3:j + 6]), lever)
+        vel += pa.cross(r[self.k_omega], x - ref)
         for k, idx in enumerate(st.surface_vertices):
-            vel[idx] += np.cross(float(r[self.k_ddot[k]]) * st.hinge_a[k], x[idx] - st.hinge_p[k])
+            vel[idx] += pa.cross(float(r[self.k_ddot[k]]) * st.hinge_a[k], x[idx] - st.hinge_p[k])
         mach, p_inf, T_inf = float(r[self.k_mach]), float(r[self.k_p]), float(r[self.k_T])
         gamma = float(r[self.k_gamma])
         alpha, beta = float(r[self.k_alpha]), float(r[self.k_beta])
@@ -265,10 +265,11 @@ class AeroSurface(HsvSlave):
             r[self.o_Q[:n_el]] = st.phi_c @ Fq.ravel()
         if st.n_root:  # the rigid motions' generalised forces: resultant about the root point
             A, det, Fp = st.mount, st.mount_det, lo.panel_forces
-            m_root = np.cross(geo.centroids - st.root_p, Fp).sum(0)
-            r[self.o_Q[n_el:]] = np.r_[A.T @ Fp.sum(0), det * (A.T @ m_root)]
+            m_root = pa.column_sum(pa.cross(geo.centroids - st.root_p, Fp))
+            r[self.o_Q[n_el:]] = np.r_[A.T @ lo.force, det * (A.T @ m_root)]
         for k, panels in enumerate(st.surface_panels):
-            m = np.cross(geo.centroids[panels] - st.hinge_p[k], lo.panel_forces[panels]).sum(0)
+            m = pa.column_sum(pa.cross(geo.centroids[panels] - st.hinge_p[k],
+                                       lo.panel_forces[panels]))
             r[self.o_H[k]] = m @ st.hinge_a[k]
         # the coefficients' dynamic pressure from the density input, 0.5 rho V^2 (equal to
         # 0.5 gamma p M^2 when the inputs are a consistent perfect-gas state)
