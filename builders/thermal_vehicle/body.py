@@ -179,7 +179,9 @@ def casing_thickness() -> float:
     """The casing ring's thickness (m) that gives it its mass (:data:`CHOICES`)."""
     from scipy.optimize import brentq
     x0, x1, mass = CHOICES["casing"][0]
-    x = np.linspace(x0, x1, 401)
+    planes, _ = axial_planes()
+    cells = np.flatnonzero(_casing_cells(planes[:-1], planes[1:]))
+    x = np.linspace(planes[cells[0]], planes[cells[-1] + 1], 401)      # as the mesh has it
     r_in = ic3x.radius(x) - np.array([shell_depths(xi)[-1] for xi in x])
     rho = float(mt.CARBON_STEEL_THERMAL.rho(mt.T_REF))
 
@@ -189,6 +191,13 @@ def casing_thickness() -> float:
     def excess(t):
         return rho * polygon * np.trapezoid(np.pi * (r_in ** 2 - (r_in - t) ** 2), x) - mass
     return float(brentq(excess, 1e-5, 0.5 * float(r_in.min()), xtol=1e-10))
+
+
+def _casing_cells(x_start, x_end) -> np.ndarray:
+    """Whether axial cells [x_start, x_end] hold the casing: their middle in its range."""
+    x0, x1, _ = CHOICES["casing"][0]
+    xm = 0.5 * (np.asarray(x_start) + np.asarray(x_end))
+    return (xm > x0) & (xm < x1)
 
 
 def _radii(x, x_b, t_casing):
@@ -236,8 +245,7 @@ def mesh() -> thermal.ThermalMesh:
     xm = 0.5 * (x[I] + x[I + 1])
     ballast = x[I + 1] <= x_b + 1e-12
     k_skin = n_core + 1
-    x0, x1, _ = CHOICES["casing"][0]
-    casing = (K == n_core) & (xm > x0) & (xm < x1)
+    casing = (K == n_core) & _casing_cells(x[I], x[I + 1])
     keep = ballast | (K >= k_skin) | casing
     mat = np.where(ballast, BALLAST, np.where(casing, CASING,
                                               np.where(K < k_skin + n_skin, SKIN, TPS)))
