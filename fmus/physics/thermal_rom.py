@@ -117,7 +117,9 @@ def crank_nicolson_step(a0: np.ndarray, f_mean: np.ndarray, dt: float, propertie
                            f"(last change {change:.3g} K, tolerance {tol:.3g} K, dt = {dt:g} s)")
 
 
-History = tuple  # ((increment, step length), ...) of the last substeps, newest first
+# The last substeps, newest first, as rows [increment of a (n), step length]: at most two rows,
+# one array (an FMU keeps it in its state and copies it at every step); None: no history
+History = np.ndarray | None
 
 
 def extrapolated_start(a0: np.ndarray, dt: float, history: History) -> np.ndarray | None:
@@ -126,14 +128,14 @@ def extrapolated_start(a0: np.ndarray, dt: float, history: History) -> np.ndarra
     midpoint, or the last rate held when there is one (None: no history, start from ``a0``).
     On the Table 6.5 case at dt = 0.125 s the loop then takes 2.8 iterations a step (4.2 from
     ``a0``, 3.7 with the last rate held); the result differs only within ``tol``."""
-    if not history:
+    if history is None:
         return None
-    (d1, h1), *older = history
-    v1 = d1 / h1
-    if not older:
+    h1 = history[0, -1]
+    v1 = history[0, :-1] / h1
+    if len(history) == 1:
         return a0 + v1 * dt
-    d2, h2 = older[0]
-    v2 = d2 / h2        # the rates are those at the substeps' midpoints
+    h2 = history[1, -1]
+    v2 = history[1, :-1] / h2       # the rates are those at the substeps' midpoints
     return a0 + (v1 + (v1 - v2) * ((h1 + dt) / (h1 + h2))) * dt
 
 
@@ -149,12 +151,12 @@ class Advance(NamedTuple):
 
 
 def advance(a0: np.ndarray, f_mean: np.ndarray, h: float, max_substep: float,
-            properties: Properties, tol: float = TOL, history: History = (),
+            properties: Properties, tol: float = TOL, history: History = None,
             halvings: int = MAX_HALVINGS) -> Advance:
     """Integrate over ``h`` under the constant mean load ``f_mean`` in equal substeps no longer
     than ``max_substep`` (:func:`substeps`). Each substep's fixed point starts from
     :func:`extrapolated_start` of the substeps before it (``history``, e.g. the previous call's;
-    empty: from ``a0``). A substep whose fixed point does not converge is retried as two
+    None: from ``a0``). A substep whose fixed point does not converge is retried as two
     halves, down to ``halvings`` levels (the contraction of the Picard loop grows with dt times
     the slope of the properties); :class:`ConvergenceError` when even the smallest does not."""
     count, dt = substeps(h, max_substep)
@@ -170,11 +172,12 @@ def _substep(a0, f_mean, dt, properties, tol, history, halvings):
     try:
         a1, it = crank_nicolson_step(a0, f_mean, dt, properties, tol,
                                      a_guess=extrapolated_start(a0, dt, history))
-        return a1, ((a1 - a0, dt),) + tuple(history[:1]), it, 1
+        newest = np.append(a1 - a0, dt)[None, :]
+        return a1, (newest if history is None else np.vstack([newest, history[:1]])), it, 1
     except ConvergenceError:
         if halvings <= 0:
             raise
-    a_half, history, it1, n1 = _substep(a0, f_mean, 0.5 * dt, properties, tol, (),
+    a_half, history, it1, n1 = _substep(a0, f_mean, 0.5 * dt, properties, tol, None,
                                         halvings - 1)
     a1, history, it2, n2 = _substep(a_half, f_mean, 0.5 * dt, properties, tol, history,
                                     halvings - 1)
@@ -189,7 +192,7 @@ def integrate(a0: np.ndarray, f_mean: np.ndarray, dt: float, n_steps: int,
     f = np.broadcast_to(np.asarray(f_mean, float), (n_steps, len(a0)))
     out = np.empty((n_steps + 1, len(a0)))
     out[0] = a0
-    history = ()
+    history = None
     for k in range(n_steps):
         done = advance(out[k], f[k], dt, dt, properties, tol, history)
         out[k + 1], history = done.a, done.history

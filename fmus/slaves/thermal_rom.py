@@ -116,14 +116,14 @@ class ThermalRom(HsvSlave):
                                    description="Most fixed-point iterations a substep of the "
                                                "last step took")
         self.a = st.a_init.copy()
-        self.history = ()         # the last substeps' (increment, length): the next's start
+        self.history = None       # the last substeps' increments and lengths: the next's start
         self.warned = False
         self.freeze_interface()
 
     # ------------------------------------------------------------------ FMI life cycle
     def initialize(self):
         self.a = self.r[self.k_a0].copy()
-        self.history = ()
+        self.history = None
         self.warned = False
         self._write_outputs(self.a)
 

@@ -180,14 +180,19 @@ def test_extrapolated_start_is_exact_for_a_quadratic_trajectory():
     with unequal substeps too (the midpoint rates of a quadratic are exact)."""
     a = lambda t: np.array([3.0 - 2.0 * t + 0.7 * t ** 2, 1.5 * t ** 2])   # noqa: E731
     t0, h1, h2, dt = 2.0, 0.3, 0.5, 0.2
-    history = ((a(t0) - a(t0 - h1), h1), (a(t0 - h1) - a(t0 - h1 - h2), h2))
+    history = np.array([np.append(a(t0) - a(t0 - h1), h1),
+                        np.append(a(t0 - h1) - a(t0 - h1 - h2), h2)])
     np.testing.assert_allclose(tr.extrapolated_start(a(t0), dt, history), a(t0 + dt),
                                rtol=1e-13)
     # one substep of history: the rate held (exact for a linear trajectory)
     lin = lambda t: np.array([1.0 + 4.0 * t])   # noqa: E731
-    np.testing.assert_allclose(tr.extrapolated_start(lin(t0), dt, ((lin(t0) - lin(t0 - h1),
-                                                                     h1),)), lin(t0 + dt))
-    assert tr.extrapolated_start(a(t0), dt, ()) is None
+    one = np.append(lin(t0) - lin(t0 - h1), h1)[None, :]
+    np.testing.assert_allclose(tr.extrapolated_start(lin(t0), dt, one), lin(t0 + dt))
+    assert tr.extrapolated_start(a(t0), dt, None) is None
+    # advance hands the history on: its last two substeps, newest first
+    props = lambda a_: (np.eye(2), np.eye(2), np.zeros(2))   # noqa: E731
+    done = tr.advance(np.zeros(2), np.ones(2), 0.3, 0.1, props)
+    assert done.history.shape == (2, 3) and np.all(done.history[:, -1] == pytest.approx(0.1))
 
 
 def test_advance_halves_a_substep_whose_fixed_point_fails():
