@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{4cb0acd0-a1bd-b746-fdcc-23848747ba76}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+e49aec83b34b" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{95191d0f-0e02-126a-af5c-64eea6ad0848}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+ba9abff48aa9" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalRomSample" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.125"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+e49aec83b34b" codeHash="e49aec83b34b9877ebb76e37daf1b92a6f9bf19639c06c6174e563e76aa6721f" bundle="hsvlib_e49aec83b34b" pythonfmu="0.7.0" dataRecipe="06a8f2148836ccf94a5052e2c453a0d2e703a8f57f63d0e3b8dbda8027412f71"/>
+      <Build id="0.1.0+ba9abff48aa9" codeHash="ba9abff48aa901c9bf120ad80743e9e1b5e4395e70ffc09f0353b759dd0c1a12" bundle="hsvlib_ba9abff48aa9" pythonfmu="0.7.0" dataRecipe="18e7bf69022ed70fc0ff7fb2c812062aa62c58da5805baa346f59650e30b6a21"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
