@@ -87,11 +87,11 @@ def heated_rom_run(basis: PodBasis, properties: Callable, outputs: RomOutputs,
     flux_modes = phi.T @ np.asarray(outputs.flux_loads)
     out = np.empty((len(times), basis.n_modes))
     out[0] = a = np.asarray(a0, float)
-    history = ()
+    carry = {}                 # the last substeps, the next step's start (advance's default)
     for i in range(1, len(times)):
         t0, t1 = times[i - 1], times[i]
         q = heating(0.5 * (t0 + t1), basis.T_ref + station_modes @ a)
-        adv = tr.advance(a, flux_modes @ q, t1 - t0, max_substep, properties, history=history)
+        adv = tr.advance(a, flux_modes @ q, t1 - t0, max_substep, properties, **carry)
         out[i] = a = adv.a
-        history = adv.history
+        carry = {"history": adv.history}
     return out
