@@ -37,6 +37,7 @@ from pythonfmu.builder import FmuBuilder
 from .. import fmus as _fmus_package
 from ..fmus.contract import (BUILD_ELEMENT, DATA_FOLDER, DATA_PREFIX, GUID_PLACEHOLDER, MANIFEST,
                              TOOL, BuildInfo, InputTiming, content_guid, manifest, with_guid)
+from .fmu_docs import documentation_files
 from .units import unit_definitions
 
 BUILDERS_DIR = Path(__file__).resolve().parent
@@ -362,6 +363,7 @@ def build_fmu(spec: FmuSpec, out_dir: Path, models_xml: Path | None = None, *,
                                     description=spec.description, stop_time=spec.stop_time,
                                     step_size=spec.step_size)
     files["modelDescription.xml"] = md
+    files.update(documentation_files(spec, md, _bundle_files(spec.fmus_dir, spec.module), build))
     files[MANIFEST] = manifest(files, spec.name)
     files["modelDescription.xml"] = with_guid(md, content_guid(files, spec.name))
     target = out_dir / f"{spec.name}.fmu"

@@ -1,10 +1,14 @@
 """``hsv info``: a readable table of an FMU's interface, read from its modelDescription.xml."""
 from __future__ import annotations
 
+import json
+import textwrap
 import zipfile
 from pathlib import Path
 
 from fmpy import read_model_description
+
+ABOUT = "documentation/about.json"   # written by builders.fmu_docs beside index.html
 
 
 def describe(path: Path) -> str:
@@ -22,6 +26,7 @@ def describe(path: Path) -> str:
                          "truncated, or another kind of file)")
     with zipfile.ZipFile(path) as z:
         has_md = "modelDescription.xml" in z.namelist()
+        about = (json.loads(z.read(ABOUT)) if ABOUT in z.namelist() else None)
     if not has_md:
         raise ValueError(f"{path}: not an FMU: the archive has no modelDescription.xml")
     try:
@@ -45,4 +50,31 @@ def describe(path: Path) -> str:
     for r in rows:
         lines.append("  " + "  ".join(r[c].ljust(widths[c]) for c in range(6)) + "  " + r[6])
     lines.append(f"  {len(md.modelVariables)} variables")
+    if about is not None:
+        lines += documentation(about)
     return "\n".join(lines)
+
+
+def documentation(about: dict) -> list[str]:
+    """The lines of an FMU's documentation (``documentation/about.json``, the content of its
+    ``documentation/index.html``) besides the variables."""
+    wrap = textwrap.TextWrapper(width=96, initial_indent="  ", subsequent_indent="  ")
+    out = ["", "The model (documentation/index.html):"]
+    out += ["  " + ln if ln else "" for ln in (about.get("model") or "").splitlines()]
+    eqs = about.get("equations") or []
+    out += ["", "Equations of Klock (2017):"]
+    out += wrap.wrap(", ".join(f"({n})" for n in eqs) or "none cited")
+    if about.get("envelope"):
+        out += ["", "Validity envelope:"]
+        out += [f"  {v['name']}: [{v['min'] or '-inf'}, {v['max'] or 'inf'}] {v['unit']}".rstrip()
+                for v in about["envelope"]]
+    out += ["", "Verified by:"]
+    for v in about.get("verification", []):
+        out += wrap.wrap(f"{v['test']}: {v['shows']}")
+    b = about.get("build", {})
+    out += ["", f"Build {b.get('id')} (code hash {b.get('code_hash')}, bundle {b.get('bundle')},"
+                f" pythonfmu {b.get('pythonfmu')})"]
+    if about.get("data"):
+        out.append(f"Data built by {about['data']['builder']} (recipe hash "
+                   f"{about['data']['recipe_hash']})")
+    return out
