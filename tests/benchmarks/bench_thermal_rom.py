@@ -6,8 +6,8 @@ ROMs' evaluation cost, and the FE solve it replaces.
 1. The ThermalRomSample FMU through fmpy over the 37.5 s case (uniform 1260 K, the outward flux
    (6.24), 300 doSteps of 0.125 s, all outputs read after each), against the same integration
    by the physics alone (``sample_case.rom_run``, no FMI) measured in this run, and with a 0.5 s
-   communication step (the same 300 Crank-Nicolson substeps, a quarter of the FMI calls). The
-   issue's target is 0.2 s; the seed took 6.3 s with its SVD property ROM.
+   communication step (the same 300 Crank-Nicolson substeps, a quarter of the FMI calls), wall
+   and CPU seconds. The issue's target is 0.2 s; the seed took 6.3 s with its SVD property ROM.
 2. Property-ROM evaluation per point (the best SVD regression, the best least squares, and a
    kriging model trained like the Table 6.5 test's), relative to SVD (seed: SVD and least
    squares about 100x faster than kriging), with the held-out normalised L-inf error.
@@ -38,9 +38,20 @@ SEED_SVD_ROM = 6.3          # s, seed Table 6.5
 TARGET = 0.2                # s, issue 11
 
 
-def fmu_runs(out: Path) -> list[tuple[str, float]]:
-    """Seconds of the whole case through the FMU: instantiation, and the stepping at two
-    communication steps (state restored before each repeat)."""
+def cpu_seconds(fn, repeat: int = 5) -> float:
+    """Best-of-``repeat`` CPU seconds of this process for one call of ``fn`` (on a shared,
+    loaded machine the wall time also counts the waits for a core)."""
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fn()
+        best = min(best, time.process_time() - t0)
+    return best
+
+
+def fmu_runs(out: Path) -> list[tuple[str, float, float]]:
+    """(name, wall seconds, CPU seconds) of the whole case through the FMU: instantiation, and
+    the stepping at two communication steps (state restored before each repeat)."""
     fmu = packaging.build_fmu(catalog.SPECS[NAME], out)
     _, x, _ = sc.stations(sc.mesh())
     fluxes = {f"q[{j + 1}]": float(v) for j, v in enumerate(sc.flux_624(x))}
@@ -55,7 +66,7 @@ def fmu_runs(out: Path) -> list[tuple[str, float]]:
         inst.set(fluxes)
         vrs = inst.vr(inst.outputs())
         start = inst.fmu.getFMUstate()
-        rows = [("instantiate + initialize", per_call(instantiate))]
+        rows = [("instantiate + initialize", per_call(instantiate), cpu_seconds(instantiate))]
         for h in (H, 4 * H):
             def run(h=h):
                 inst.fmu.setFMUstate(start)
@@ -65,7 +76,7 @@ def fmu_runs(out: Path) -> list[tuple[str, float]]:
                     inst.fmu.getReal(vrs)
                     t += h
             rows.append((f"37.5 s case, h = {h:g} s ({int(round(DURATION / h))} doSteps)",
-                         per_call(run)))
+                         per_call(run), cpu_seconds(run)))
         inst.fmu.freeFMUstate(start)
     return rows
 
@@ -90,8 +101,9 @@ def main():
     with tempfile.TemporaryDirectory(prefix="bench_thermal_rom_") as tmp:
         rows = fmu_runs(Path(tmp))
     print(f"\n{NAME} through fmpy (target {TARGET:g} s, seed {SEED_SVD_ROM:g} s with SVD):")
-    for name, t in rows:
-        print(f"  {name:45s} {t:8.3f} s   {t / physics:5.2f} x physics alone")
+    for name, t, cpu in rows:
+        print(f"  {name:45s} {t:8.3f} s   {t / physics:5.2f} x physics alone   "
+              f"(CPU {cpu:.3f} s)")
     print(f"  {'physics alone (rom_run, SVD, no FMI)':45s} {physics:8.3f} s")
 
     print("\nproperty-ROM evaluation per point (held-out normalised L-inf error):")
