@@ -157,7 +157,7 @@ class LinearPredictor:
     def converged(self, t: float, h: float, start: np.ndarray, end: np.ndarray):
         """Window [t, t+h] converged from ``start`` to ``end``."""
         pts = [p for p in self.points if p[0] < t and not self._same(p[0], t)]
-        pts += [(t, start.copy()), (t + h, end.copy())]
+        pts += [(float(t), start.copy()), (float(t + h), end.copy())]  # plain floats: checkpoints
         self.points = pts[-3:]
 
     def state(self) -> list:

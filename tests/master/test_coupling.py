@@ -400,8 +400,10 @@ def test_fmi2error_stops_the_run_naming_the_fmu(test_fmus):
             sim.initialize()
 
 
-def test_checkpoint_and_resume_are_bit_identical(test_fmus, tmp_path):
-    plan = lambda: implicit(acceleration=IQNILS(reuse=2))  # noqa: E731 (history is state too)
+@pytest.mark.parametrize("predictor", [Predictor.HOLD, Predictor.LINEAR])
+def test_checkpoint_and_resume_are_bit_identical(test_fmus, tmp_path, predictor):
+    plan = lambda: implicit(acceleration=IQNILS(reuse=2),  # noqa: E731 (history is state too,
+                            predictor=predictor)           # and the predictor's points)
     full = tmp_path / "full.csv"
     with simulation(test_fmus, WEAK, 0.05, 2.0, plan=plan(), results=full,
                     checkpoint_every=20) as sim:
