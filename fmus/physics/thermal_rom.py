@@ -26,8 +26,8 @@ is at most ``tol`` in the 2-norm. Because the columns of ``Phi`` are orthonormal
 in kelvin on every node's temperature (default :data:`TOL`).
 
 :func:`advance` steps one communication interval in equal substeps, each loop started from the
-last substeps' rates extrapolated (:func:`extrapolated_start`), and halves a substep whose loop does not converge
-(the Picard map contracts by about dt times the slope of the properties).
+last substeps' rates extrapolated (:func:`extrapolated_start`), and halves a substep whose loop
+does not converge (the Picard map contracts by about dt times the slope of the properties).
 
 The properties come from a property ROM (:mod:`.surrogate_eval`, trained offline) whose output
 vector is laid out by :func:`pack_properties`: the row-major upper triangles of ``C_r`` and

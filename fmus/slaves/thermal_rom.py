@@ -22,8 +22,9 @@ fluxes the polynomial's C_r, K_r, far outside the box, stopped the fixed point c
 every later step was refused. Holding the properties at the box's edge is what a material table
 does outside its range; the coordinates stay a solution of a generalised heat equation whose
 capacity and conductivity are those of a trained (physical) field, so the loop converges and
-the solution stays bounded, only with properties that are no longer those of the actual field. ``out_of_range`` flags it, ``range_excess`` says how far (in box
-widths), and a warning is logged once per excursion.
+the solution stays bounded, only with properties that are no longer those of the actual field.
+``out_of_range`` flags it, ``range_excess`` says how far (in box widths), and a warning is
+logged once per excursion.
 
 Outputs: the modal coordinates ``a``, the wall temperature at every station and the temperature
 at every probe (rows of the modes), the minimum and maximum nodal temperature per material,
