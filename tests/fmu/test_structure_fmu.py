@@ -248,12 +248,30 @@ def _surrogate_meta(d):
 
 
 def _fe_thermal(c):
-    """The FE model of the same fin at thermal coordinates c: (ThermoelasticPlate, T, dT)."""
+    """The FE model of the same fin at thermal coordinates c (the fin thermal ROM's POD
+    coordinates, builders/thermal_vehicle/fin.py): (ThermoelasticPlate, T, dT)."""
     from hsv_cosim.builders.structures import materials, plate, thermoelastic as th
     model = plate.ic3x_fin()
     te = th.ThermoelasticPlate(model, materials.CC_QISO)
-    T, dT = th.synthetic_fin_basis(model).temperature(np.asarray(c, float))
+    T, dT = _thermal_basis().temperature(np.asarray(c, float))
     return te, T, dT
+
+
+def _thermal_basis():
+    """The structure's thermal basis: the ThermalIc3xFin ROM's modes at the plate nodes."""
+    from hsv_cosim.builders.thermal_vehicle import fin
+    return fin.structure_thermal_basis()
+
+
+def _hot_states():
+    """Thermal coordinates of hot fin states: the ROM's initial state (the cruise's end), the
+    first mode alone at the middle of its range, and the middle of the box."""
+    from hsv_cosim.builders.thermal_vehicle import fin
+    tb = _thermal_basis()
+    mid = 0.5 * (tb.lower + tb.upper)
+    first = np.zeros(tb.n)
+    first[0] = mid[0]
+    return {"cruise end": fin.a_init(), "first mode": first, "box middle": mid}
 
 
 def _omega_1(fmu, c, name="heated"):
@@ -266,67 +284,72 @@ def _omega_1(fmu, c, name="heated"):
 
 
 def test_thermal_inputs_are_described_in_kelvin(built):
+    """The inputs c[1..5] are the ThermalIc3xFin ROM's a[1..5], described as its POD modes with
+    their training range."""
+    tb = _thermal_basis()
     inst = Instance(built["StructIc3xFin"])
     c = [inst.vars[f"c[{j}]"] for j in range(1, 6)]
     assert [v.unit for v in c] == ["K"] * 5
-    assert "'uniform'" in c[0].description and "[0, 1000] K" in c[0].description
-    assert "'through_thickness'" in c[4].description
+    for j, v in enumerate(c):
+        assert f"'pod{j + 1}'" in v.description and f"ThermalIc3xFin a[{j + 1}]" in v.description
+        assert f"[{tb.lower[j]:g}, {tb.upper[j]:g}] K" in v.description
     inst.close()
 
 
-@pytest.mark.parametrize("dT", [500.0, 1300.0])
-def test_uniform_heating_changes_omega_1_as_E_of_T_says(built, dT):
-    """Uniform heating under the determinate in-plane support is stress-free, so K*(T) = E(T)/E_ref
-    K: omega_1 scales by sqrt(E(T)/E_ref) (carbon-carbon stiffens to 1273 K, then softens),
-    checked against that and against the FE eigen-solution of the same state."""
+@pytest.mark.parametrize("state", ["cruise end", "first mode"])
+def test_heating_changes_omega_1_as_the_fe_model_says(built, state):
+    """Hot states of the fin thermal ROM's coordinates: omega_1 against the FE eigen-solution
+    of K*(T) = K_E(T) + K_sigma at the same temperatures, within half the surrogate's stated
+    error (it bounds the relative error of k_11 = omega_1^2) plus 5e-4 for the Ritz error of
+    the fixed reference basis under thermal stress (the POD states are not stress-free).
+    (Uniform heating scaling omega_1 by sqrt(E(T)/E_ref) is checked on the thermoelastic
+    machinery itself, tests/builders_structures/test_thermoelastic.py.)"""
     from hsv_cosim.builders.structures import materials
     fmu = built["StructIc3xFin"]
     d = _dataset(fmu)
     err = _surrogate_meta(d)["stated_error"]
     assert err < 1e-3
+    c = _hot_states()[state]
     w0 = _omega_1(fmu, [0.0] * 5, "cold")
-    w = _omega_1(fmu, [dT, 0.0, 0.0, 0.0, 0.0])
-    E = materials.CC_QISO.E
-    T_ref = materials.T_REF
-    ratio = math.sqrt(E(T_ref + dT) / E(T_ref))
-    te, T, _ = _fe_thermal([dT, 0, 0, 0, 0])
+    w = _omega_1(fmu, c)
+    te, T, _ = _fe_thermal(c)
     w_fe = 2 * math.pi * te.modes(T, 1).freq_hz[0]
-    w_fe0 = 2 * math.pi * te.modes(np.full(len(T), T_ref), 1).freq_hz[0]
+    w_fe0 = 2 * math.pi * te.modes(np.full(len(T), materials.T_REF), 1).freq_hz[0]
     assert w0 == pytest.approx(w_fe0, rel=1e-6)      # the basis holds the exact first mode
-    assert (w > w0) == (ratio > 1.0) and abs(ratio - 1.0) > 0.01
-    # the stated error bounds the relative error of k_11 = omega_1^2: half of it on omega_1
-    assert w / w0 == pytest.approx(ratio, rel=0.5 * err + 1e-6)
-    assert w == pytest.approx(w_fe, rel=0.5 * err + 1e-6)
+    assert abs(w / w0 - 1.0) > 0.01
+    assert w == pytest.approx(w_fe, rel=0.5 * err + 5e-4)
 
 
 def test_thermal_gradient_omega_1_against_fe(built):
-    """A state with thermal stresses (chordwise gradient and leading-edge hot spot on a soak):
+    """A state with thermal stresses (the middle of the training box: every POD mode on):
     omega_1 against the FE eigen-solution of K*(T) = K_E(T) + K_sigma. The margin is the
-    surrogate's stated error plus the Ritz error of the fixed reference basis (measured ~1e-5)."""
+    surrogate's stated error plus the Ritz error of the fixed reference basis."""
     fmu = built["StructIc3xFin"]
     err = _surrogate_meta(_dataset(fmu))["stated_error"]
-    c = [400.0, 250.0, 100.0, 300.0, 0.0]
+    c = _hot_states()["box middle"]
     w = _omega_1(fmu, c)
     w0 = _omega_1(fmu, [0.0] * 5, "cold")
     te, T, _ = _fe_thermal(c)
     w_fe = 2 * math.pi * te.modes(T, 1).freq_hz[0]
     assert abs(w / w0 - 1.0) > 0.01
-    assert w == pytest.approx(w_fe, rel=0.5 * err + 5e-5)
+    assert w == pytest.approx(w_fe, rel=0.5 * err + 5e-4)
 
 
-@pytest.mark.parametrize("c, ritz", [([600.0, 0.0, 0.0, 0.0, 0.0], 1e-6),
-                                     ([600.0, 200.0, 0.0, 300.0, 0.0], 5e-4)])
-def test_static_load_under_heated_stiffness_matches_fe(built, c, ritz):
+@pytest.mark.parametrize("state, ritz", [("first mode", 5e-4), ("cruise end", 1e-2)])
+def test_static_load_under_heated_stiffness_matches_fe(built, state, ritz):
     """A static load (the inertia load of a 100 m/s^2 root acceleration normal to the fin) under a
-    heated state: the tip deflection of the static start against the FE solution of
-    K*_uu(T) x = F + F_H(T) on the same DOFs. Uniform heating: the FE solution lies in the span
-    of the basis (it holds the static inertia shapes and K* = s K), so only the surrogate's
-    error is left. With thermal stresses the reference basis leaves a Ritz error (measured
-    2.5e-4 at the tip). Not tested: a through-thickness difference (c[5]); its thermal-moment
-    deformation is not in the span of this basis (12 % tip error at 20 K, see the report)."""
+    heated state of the fin thermal ROM: the tip deflection of the static start against the FE
+    solution of K*_uu(T) x = F + F_H(T) on the same DOFs. Beyond the surrogate's error the
+    fixed reference basis leaves a Ritz error: under thermal stress alone (the first POD mode,
+    nearly uniform, a small through-thickness difference) below 5e-4; the cruise's end field
+    carries the windward-leeward difference across the carbon-carbon, whose thermal-moment
+    deformation the basis holds only approximately (its static thermal shapes are those of the
+    synthetic coordinates, builders/component_bases.py; measured 0.47 % at the tip; a uniform
+    20 K difference: 12 %), so 1 % there."""
     fmu = built["StructIc3xFin"]
     d = _dataset(fmu)
     err = _surrogate_meta(d)["stated_error"]
+    c = _hot_states()[state]
     U = -solve(d["Kuu"], d["Kur"])
     F = -100.0 * (d["Muu"] @ U[:, 2] + d["Mur"][:, 2])       # (free DOFs)
     Q = d["phi"].T @ F
@@ -351,7 +374,8 @@ def test_coordinate_outside_the_training_range_warns_once_per_excursion(built):
     inst = Instance(built["StructIc3xFin"])
     inst.initialize()
     inst.set({"Q[1]": 20.0})
-    for value in [5000.0] * 5 + [6000.0] * 5 + [500.0] * 3 + [5000.0] * 2:
+    lo, hi = _thermal_basis().lower[0], _thermal_basis().upper[0]
+    for value in [5000.0] * 5 + [6000.0] * 5 + [0.5 * lo] * 3 + [5000.0] * 2:
         inst.set({"c[1]": value})
         inst.step(1e-3)
     out = inst.get(["omega_1", "tip_deflection", "F_root[3]"])
@@ -360,8 +384,8 @@ def test_coordinate_outside_the_training_range_warns_once_per_excursion(built):
     assert np.all(np.isfinite(out)) and out[0] > 0.0
     warnings = [m for s, m in inst.messages if s == "WARNING"]
     assert len(warnings) == 2, log
-    assert "c[1]" in warnings[0] and "uniform" in warnings[0] and "5000" in warnings[0]
-    assert "[0, 1000]" in warnings[0]
+    assert "c[1]" in warnings[0] and "pod1" in warnings[0] and "5000" in warnings[0]
+    assert f"[{lo:g}, {hi:g}]" in warnings[0]
 
 
 def test_c_zero_is_the_unheated_model_bit_for_bit(built):
@@ -375,7 +399,7 @@ def test_c_zero_is_the_unheated_model_bit_for_bit(built):
                                       c_uu=rom_free_body.modal_damping(d["omega"], d["zeta"]))
     n, h = len(d["omega"]), 1e-3
     hot = Instance(fmu, "hot")
-    hot.initialize({"c[1]": 700.0})
+    hot.initialize({"c[1]": 0.5 * _thermal_basis().lower[0]})
     hot.step(h)
     hot.close()
     inst = Instance(fmu, "cold")
@@ -405,45 +429,73 @@ def test_c_zero_is_the_unheated_model_bit_for_bit(built):
 
 
 # ----------------------------------------------------------------------------------------------
-# The free main body's thermal coordinates (builders/structures/body_thermal.py)
+# The free main body's thermal coordinates: the ThermalIc3xBody ROM's a (builders/structures/
+# body_thermal.py, builders/thermal_vehicle/body.py)
 # ----------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("c", [(300.0, 0.0, 0.0), (600.0, 0.0, 0.0), (0.0, 0.0, 400.0)])
-def test_body_heating_changes_omega_1_as_the_fe_model_at_that_temperature(built, c):
-    """omega_1 of the body FMU at the thermal coordinates c against the first elastic frequency
-    of the full FE beam built at those element temperatures: within 2e-5 (the Rayleigh-Ritz
-    error of keeping the reference modes; measured 1e-6 to 4e-6: titanium and tungsten soften
-    at different rates, so the modes change a little)."""
-    from hsv_cosim.builders.structures import beam, materials, modes
+def _body_rom_state(state):
+    """A hot state of the ThermalIc3xBody ROM (builders/thermal_vehicle/body.py): its
+    coordinates a (= StructIc3xBody's c) and the beam's element temperatures and section
+    gradients reduced from the reconstructed FE field (body_thermal.section_temperatures)."""
+    from hsv_cosim.builders.structures import beam, body_thermal as bt
+    from hsv_cosim.builders.thermal_vehicle import body
+    b = body.basis()
+    T = body.fe_terminal()[1][{"cruise end": 0, "terminal end": -1}[state]]
+    a = b.project(T)
+    Te, g = bt.section_temperatures(beam.ic3x_body(), body.mesh(), b.reconstruct(a),
+                                    body.SKIN, body.BALLAST)
+    return a, Te, g
+
+
+def _body_modes():
+    from hsv_cosim.builders.aero_datasets import DATASETS, _vehicle_mesh
+    from hsv_cosim.builders.structures.aero_modes import body_modes_on_mesh
+    ds = DATASETS["ic3x_body"]
+    return body_modes_on_mesh(_vehicle_mesh("ic3x", ds.n_panels).submesh(list(ds.groups)), 6,
+                              vehicle="ic3x")
+
+
+@pytest.mark.parametrize("state", ["cruise end", "terminal end"])
+def test_body_heating_changes_omega_1_as_the_fe_model_at_that_temperature(built, state):
+    """omega_1 of the body FMU at hot states of the ThermalIc3xBody ROM (c = its a) against the
+    FE beam built at the element temperatures reduced from the ROM's field: the Rayleigh-Ritz
+    value on the FMU's six reference modes to 1e-8 (the FMU's exact material parts, anchored at
+    the eigensolver's omega^2, which phi^T K phi matches to ~1e-9: measured 1.6e-9), and the
+    full beam's first elastic frequency within 2e-3 (the Ritz error of keeping the cold modes
+    under the ROM's heating, 350 K aft to 1280 K in the ballast: measured 1.3e-3; the uniform
+    synthetic heating of test_body_thermal.py keeps it near 1e-6). Heating softens the body
+    from 51.1 Hz by more than 4 %."""
+    import scipy.linalg
+    from hsv_cosim.builders.structures import beam, body_thermal as bt, modes
+    a, Te, g = _body_rom_state(state)
     inst = Instance(built["StructIc3xBody"])
-    inst.initialize({f"c[{j + 1}]": v for j, v in enumerate(c)})
+    inst.initialize({f"c[{j + 1}]": v for j, v in enumerate(a)})
     inst.step(1e-3)
     w = inst.get(["omega_1"])[0]
     inst.close()
-    L = float(beam.ic3x_body().info["stations"][-1])
-    m = beam.ic3x_body(T=lambda s: materials.T_REF + c[0] + c[2] * (1 - s / L))
+    ms = _body_modes()
+    m = beam.ic3x_body(T=lambda s: Te)
     K, M = m.assemble()
+    k, _ = bt.fe_generalised_at(ms.phi, Te, g)
+    ritz = np.sqrt(scipy.linalg.eigh(k, ms.phi.T @ (M @ ms.phi), eigvals_only=True)[0])
+    assert w == pytest.approx(ritz, rel=1e-8)
     r = modes.solve_modes(K, M, 8, rigid_vectors=m.rigid_body_vectors())
-    assert w == pytest.approx(r.omega[r.n_rigid], rel=2e-5)
-    assert w < 2 * math.pi * 51.1  # softer than the unheated body
+    assert w == pytest.approx(r.omega[r.n_rigid], rel=2e-3)
+    assert w < 0.96 * 2 * math.pi * 51.1  # softer than the unheated body
 
 
 def test_body_gradient_bows_the_body_as_its_modal_model_says(built):
-    """Static start under the windward gradient alone (c[2] = 100 K): the body FMU's modal
-    amplitudes are k(c)^-1 f(c) of the FE model built at c on the same modes (to 2e-8: the FMU's
-    reference omega^2 come from the eigensolver, the FE path's from phi^T K phi; they agree to
-    ~1e-9, measured 3.7e-9 on eta), and its fin roots rise (u_z < 0, z down), the same at every
-    fin (a vertical bending)."""
-    from hsv_cosim.builders.aero_datasets import DATASETS, _vehicle_mesh
+    """Static start at the ROM's state at the end of the cruise (the lower, windward skin
+    hotter): the body FMU's modal amplitudes are k(c)^-1 f(c) of the FE beam built at the
+    element temperatures and gradients reduced from the ROM's field, on the same modes (to
+    2e-8: the FMU's reference omega^2 come from the eigensolver, the FE path's from
+    phi^T K phi), and its fin roots rise (u_z < 0, z down), the same at every fin (a vertical
+    bending: the beam takes the z-gradient only)."""
     from hsv_cosim.builders.structures import body_thermal as bt
-    from hsv_cosim.builders.structures.aero_modes import body_modes_on_mesh
-    ds = DATASETS["ic3x_body"]
-    ms = body_modes_on_mesh(_vehicle_mesh("ic3x", ds.n_panels).submesh(list(ds.groups)), 6,
-                            vehicle="ic3x")
-    c = np.array([0.0, 100.0, 0.0])
-    k, f = bt.fe_generalised(ms.phi, c)
+    a, Te, g = _body_rom_state("cruise end")
+    k, f = bt.fe_generalised_at(_body_modes().phi, Te, g)
     eta_fe = np.linalg.solve(k, f)
     inst = Instance(built["StructIc3xBody"])
-    inst.initialize({"c[2]": c[1]})
+    inst.initialize({f"c[{j + 1}]": v for j, v in enumerate(a)})
     inst.step(1e-3)
     eta = np.array(inst.get([f"eta[{j}]" for j in range(1, 7)]))
     uz = np.array(inst.get([f"u_att{a}[3]" for a in range(1, 5)]))
