@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{95191d0f-0e02-126a-af5c-64eea6ad0848}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+ba9abff48aa9" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{576db5e5-4943-c808-ca89-978baf0f0f45}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+183c2f844048" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalRomSample" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.125"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+ba9abff48aa9" codeHash="ba9abff48aa901c9bf120ad80743e9e1b5e4395e70ffc09f0353b759dd0c1a12" bundle="hsvlib_ba9abff48aa9" pythonfmu="0.7.0" dataRecipe="18e7bf69022ed70fc0ff7fb2c812062aa62c58da5805baa346f59650e30b6a21"/>
+      <Build id="0.1.0+183c2f844048" codeHash="183c2f8440481fa163e88c73f9661c4fa85d17a7840cdbab1c560faadb3b021a" bundle="hsvlib_183c2f844048" pythonfmu="0.7.0" dataRecipe="02cc0276240f520e91334ed3af6a5cc636f840f047ae5266252a721c376ee52b"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
