@@ -11,6 +11,13 @@ prints, per recorded signal, the largest difference against a CSV of an earlier 
 signal's range (what issue 13's results tolerance is stated in). Not a test: the machine is
 shared; the reference below is what the wall figures are to be read against.
 
+Before/after on a shared machine: run the older code at the same time as the newer one, so
+both see the same load (each takes one core), e.g. an older commit unpacked with ``git archive
+COMMIT master fmus builders models_xml | tar -x -C OLD``, a folder PKG/hsv_cosim with links to
+OLD's four folders, its FMUs built by ``hsv build ... --out OLD_FMUS`` from that checkout, and
+``PYTHONPATH=PKG python tests/benchmarks/bench_ic3x_doublet.py --fmu-dir OLD_FMUS --scenario
+OLD/models_xml/scenarios/ic3x_aeroelastic_doublet.toml`` beside the plain command.
+
 Breakdown: each component's FMI calls are wrapped (from outside, by this script) with a timer
 and a counter: an aero FMU computes its loads when its outputs are read (fmi2GetReal), a
 structure in fmi2DoStep; "FMU state" is fmi2GetFMUstate/fmi2SetFMUstate; "master" is the rest
