@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{a854d864-7aa5-4c65-cb6c-427126a4d8b4}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+1ff1a868526e" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{3e2ae8b6-0e55-51c4-9efa-e542a66491eb}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4ed38e6f99e1" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+1ff1a868526e" codeHash="1ff1a868526ec1c5a34b165909c77f0163bc5dd21a145071a33c22e7178f69df" bundle="hsvlib_1ff1a868526e" pythonfmu="0.7.0" inputTiming="end" dataRecipe="f514250dd0ac6c46660dfaca7dc9c63f358f170667b2f6e18d893f46e04e3ad0"/>
+      <Build id="0.1.0+4ed38e6f99e1" codeHash="4ed38e6f99e1ad67ba0f55437a3c846d0a8be26592be5edbc36cb4a0dcd4dd08" bundle="hsvlib_4ed38e6f99e1" pythonfmu="0.7.0" inputTiming="end" dataRecipe="03a5bc7b988c9fd1d47e2ce5d5189376915c173d4d00d5e831412c878ca1bd01"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -326,20 +326,20 @@
     <ScalarVariable name="static_start" valueReference="92" description="Start from the static deflection under the loads of the first step (no start transient)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="c[1]" valueReference="93" description="Thermal mode coordinate 1, synthetic shape 'uniform' (amplitude in K; training range [0, 1000] K): psi = 1: uniform rise of the mid-surface temperature (soak)." causality="input" variability="continuous">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+    <ScalarVariable name="c[1]" valueReference="93" description="Thermal mode coordinate 1, synthetic shape 'pod1' (amplitude in K; training range [-28869.2, 0] K): POD mode 1 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[1]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[2]" valueReference="94" description="Thermal mode coordinate 2, synthetic shape 'chordwise' (amplitude in K; training range [0, 300] K): psi = (2 xi - 1)^2, xi the chordwise fraction: the thin leading and trailing edges of the diamond section hotter than the thick mid-chord (thermal mass under a common heat flux); 1 at the edges, 0 at mid-chord." causality="input" variability="continuous">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+    <ScalarVariable name="c[2]" valueReference="94" description="Thermal mode coordinate 2, synthetic shape 'pod2' (amplitude in K; training range [-6737.57, 2833.52] K): POD mode 2 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[2]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[3]" valueReference="95" description="Thermal mode coordinate 3, synthetic shape 'spanwise' (amplitude in K; training range [0, 200] K): psi = eta, the spanwise fraction: root cooler (conduction into the shaft and body), tip hotter; linear, so it is stress-free under the determinate support but for the non-linearity of alpha(T) and E(T)." causality="input" variability="continuous">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+    <ScalarVariable name="c[3]" valueReference="95" description="Thermal mode coordinate 3, synthetic shape 'pod3' (amplitude in K; training range [-1009.66, 1733.32] K): POD mode 3 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[3]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[4]" valueReference="96" description="Thermal mode coordinate 4, synthetic shape 'le_hot_spot' (amplitude in K; training range [0, 400] K): psi = exp(-(xi/0.2)^2 - ((eta - 0.5)/0.4)^2): a hot spot on the leading edge at mid-span (stagnation-line heating), 1 at its centre." causality="input" variability="continuous">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+    <ScalarVariable name="c[4]" valueReference="96" description="Thermal mode coordinate 4, synthetic shape 'pod4' (amplitude in K; training range [-970.514, 213.97] K): POD mode 4 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[4]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[5]" valueReference="97" description="Thermal mode coordinate 5, synthetic shape 'through_thickness' (amplitude in K; training range [-50, 50] K): top-minus-bottom temperature difference of 1 K per unit c, uniform over the planform, linear through the thickness, zero mid-surface change (windward side hotter at incidence); it produces the thermal moment and so the generalised thermal load." causality="input" variability="continuous">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+    <ScalarVariable name="c[5]" valueReference="97" description="Thermal mode coordinate 5, synthetic shape 'pod5' (amplitude in K; training range [-245.942, 694.656] K): POD mode 5 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[5]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_1" valueReference="98" description="First natural frequency of the current (thermally updated) reduced model" causality="output" variability="continuous">
       <Real unit="rad/s"/>
