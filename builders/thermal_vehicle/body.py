@@ -39,6 +39,20 @@ outer face but the base's is in exactly one station, and every station has at le
 The flux of a station is applied uniformly to its faces; its wall temperature is the mean of its
 faces' temperatures (a face's temperature being the mean of its nodes, as ``Flux`` evaluates it).
 
+FE runs (:func:`fe_cruise`, :func:`fe_terminal`): the 520 s cruise from a uniform 238 K by
+backward Euler with growing steps, then the 37.5 s terminal phase from the cruise's end by
+Crank-Nicolson, both under :class:`.flight.StationFlux` (the heating FMU's law at each face's
+own wall temperature, with its dq/dT_w in Newton's tangent); 4,087 nodes, ~15 s each on this
+machine (unloaded).
+
+The ROM (:func:`basis`, :func:`property_selection`, :func:`body_dataset`, with the shared steps
+of :mod:`..thermal_rom.chain`): POD of the terminal phase's snapshots (not the cruise's) about
+the structures' uniform reference T_REF = 293.15 K, truncated by (2.77); the property ROM trained
+on Latin-hypercube samples of the snapshots' coordinate box plus a margin; ``a_init`` the
+projection of the cruise's final field. :func:`structure_patterns` gives the body beam's view of
+the modes (StructIc3xBody's ``c`` = this ROM's ``a``). :func:`rom_terminal` runs the ROM
+coupled to the heating law as a system does (the tests' ROM-against-FE check).
+
 Every value chosen here is in :data:`CHOICES`.
 """
 from __future__ import annotations

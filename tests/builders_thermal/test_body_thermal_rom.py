@@ -111,9 +111,9 @@ def test_after_the_cruise_the_nose_is_hottest_and_the_windward_side_hotter(m):
     """The end of the 520 s cruise (seed 6.2.4, Figures 6.21-6.22): the ballast, bearing the
     stagnation heating, is hotter than the mid-body skin; the casing stays cool (the thermal
     sink, more than 500 K below the hottest skin) and the skin over it is cooler than the skin
-    ahead of it (its sink shows through, seed 6.2.4); on every body ring the windward (lower, alpha = +2.3 deg)
-    sectors' OML is hotter than the leeward ones; the fore-body bond line is hotter
-    windward than leeward."""
+    ahead of it (its sink shows through, seed 6.2.4); on every body ring the windward (lower,
+    alpha = +2.3 deg) sectors' OML is hotter than the leeward ones; the fore-body bond line is
+    hotter windward than leeward."""
     T = body.fe_cruise()[1][-1]
     out = body.outputs()
     skin = _material_nodes(m, body.SKIN)
