@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{c8f3aa8d-5e3a-7609-8a93-e8b658bb28f4}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+1ff1a868526e" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{f879bf64-c6b7-5f1f-6bc6-6c70de3253b0}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4ed38e6f99e1" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+1ff1a868526e" codeHash="1ff1a868526ec1c5a34b165909c77f0163bc5dd21a145071a33c22e7178f69df" bundle="hsvlib_1ff1a868526e" pythonfmu="0.7.0" inputTiming="end" dataRecipe="db1ab915d5f3bd00e8cf372dea87322776f4e4a4fad7391cecc84fdae649bef6"/>
+      <Build id="0.1.0+4ed38e6f99e1" codeHash="4ed38e6f99e1ad67ba0f55437a3c846d0a8be26592be5edbc36cb4a0dcd4dd08" bundle="hsvlib_4ed38e6f99e1" pythonfmu="0.7.0" inputTiming="end" dataRecipe="7a0f0b53650e139195cbcc78d2e07ec9a29e66a019c87e7bb6c8d0efbb840e57"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -320,19 +320,31 @@
     <ScalarVariable name="static_start" valueReference="90" description="Start from the static deflection under the loads of the first step (no start transient)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="c[1]" valueReference="91" description="Thermal mode coordinate 1, synthetic shape 'uniform' (amplitude in K; training range [0, 600] K): the whole body structure c K above 293 K" causality="input" variability="continuous">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+    <ScalarVariable name="c[1]" valueReference="91" description="Thermal mode coordinate 1, synthetic shape 'pod1' (amplitude in K; training range [-45018.2, 0] K): ThermalIc3xBody a[1]: the coordinate of the body thermal ROM's POD mode 1 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[2]" valueReference="92" description="Thermal mode coordinate 2, synthetic shape 'windward gradient' (amplitude in K; training range [0, 150] K): the titanium shell c K hotter on its lower (windward) skin and c K colder on its upper skin, linear across each section" causality="input" variability="continuous">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+    <ScalarVariable name="c[2]" valueReference="92" description="Thermal mode coordinate 2, synthetic shape 'pod2' (amplitude in K; training range [-3662.7, 8271.09] K): ThermalIc3xBody a[2]: the coordinate of the body thermal ROM's POD mode 2 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[3]" valueReference="93" description="Thermal mode coordinate 3, synthetic shape 'nose' (amplitude in K; training range [0, 400] K): c K at the nose falling linearly to 0 at the base" causality="input" variability="continuous">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+    <ScalarVariable name="c[3]" valueReference="93" description="Thermal mode coordinate 3, synthetic shape 'pod3' (amplitude in K; training range [-2008.01, 1103.06] K): ThermalIc3xBody a[3]: the coordinate of the body thermal ROM's POD mode 3 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_1" valueReference="94" description="First natural frequency of the current (thermally updated) modal model" causality="output" variability="continuous">
+    <ScalarVariable name="c[4]" valueReference="94" description="Thermal mode coordinate 4, synthetic shape 'pod4' (amplitude in K; training range [-1258.35, 372.802] K): ThermalIc3xBody a[4]: the coordinate of the body thermal ROM's POD mode 4 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c[5]" valueReference="95" description="Thermal mode coordinate 5, synthetic shape 'pod5' (amplitude in K; training range [-266.257, 774.012] K): ThermalIc3xBody a[5]: the coordinate of the body thermal ROM's POD mode 5 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c[6]" valueReference="96" description="Thermal mode coordinate 6, synthetic shape 'pod6' (amplitude in K; training range [-242.18, 201.785] K): ThermalIc3xBody a[6]: the coordinate of the body thermal ROM's POD mode 6 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c[7]" valueReference="97" description="Thermal mode coordinate 7, synthetic shape 'pod7' (amplitude in K; training range [-141.559, 359.45] K): ThermalIc3xBody a[7]: the coordinate of the body thermal ROM's POD mode 7 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_1" valueReference="98" description="First natural frequency of the current (thermally updated) modal model" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="integrator" valueReference="95" description="1 = exact modal step, loads held over the step (for loads given at the step's start or as window means); 2 = the three-level scheme of the sub-bodies (2.106-2.116), Q averaged over three levels, interface loads as level-n values: the consistent choice when sub-bodies (SubBodyStructure) are attached (default if the body has attachments). 2 needs this step's END values of Q and of the interface loads (the FMU declares it, hsv-cosim annotation inputTiming, and the hsv master hands it end values; window means make it first order)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integrator" valueReference="99" description="1 = exact modal step, loads held over the step (for loads given at the step's start or as window means); 2 = the three-level scheme of the sub-bodies (2.106-2.116), Q averaged over three levels, interface loads as level-n values: the consistent choice when sub-bodies (SubBodyStructure) are attached (default if the body has attachments). 2 needs this step's END values of Q and of the interface loads (the FMU declares it, hsv-cosim annotation inputTiming, and the hsv master hands it end values; window means make it first order)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2" min="1" max="2"/>
     </ScalarVariable>
   </ModelVariables>
@@ -398,7 +410,7 @@
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="31"/>
@@ -461,7 +473,7 @@
       <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
-      <Unknown index="95"/>
+      <Unknown index="99"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
