@@ -34,7 +34,7 @@ from ..thermal_rom import chain, pod
 from ..thermal_rom.galerkin import GalerkinProjection
 from ..thermal_rom.rom_dataset import RomOutputs, write_rom_dataset
 from . import flight
-from .fin_mesh import CC, COMPONENT, TPS, fin_mesh
+from .fin_mesh import CC, COMPONENT, TPS, WETTED, fin_mesh
 
 #: name -> (value, unit, why)
 CHOICES = {
@@ -71,7 +71,7 @@ def cruise():
     fm = fin_mesh()
     n = CHOICES["cruise_steps"][0]
     times = np.r_[0.0, np.geomspace(0.05, flight.CRUISE.duration, n)]
-    (t, T, _), sec = _timed(flight.heated_flight, fm.mesh, fm.wetted, fm.face_station,
+    (t, T, _), sec = _timed(flight.heated_flight, fm.mesh, WETTED, fm.face_station,
                             COMPONENT, flight.CRUISE, CHOICES["T0"][0], times, scheme="be",
                             flux="implicit")
     return t, T, sec
@@ -84,7 +84,7 @@ def terminal():
     dt = CHOICES["terminal_dt"][0]
     times = np.linspace(0.0, flight.TERMINAL.duration,
                         int(round(flight.TERMINAL.duration / dt)) + 1)
-    (t, T, _), sec = _timed(flight.heated_flight, fm.mesh, fm.wetted, fm.face_station,
+    (t, T, _), sec = _timed(flight.heated_flight, fm.mesh, WETTED, fm.face_station,
                             COMPONENT, flight.TERMINAL, cruise()[1][-1], times)
     return t, T, sec
 

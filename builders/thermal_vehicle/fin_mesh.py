@@ -38,6 +38,7 @@ from . import flight
 COMPONENT = "ic3x_fin"
 SURFACE = "fin1"
 TPS, CC = 0, 1          # material indices of the mesh
+WETTED = "wetted"       # the face set of the heated faces (top, bottom, leading edge), in order
 #: name -> (value, unit, why)
 CHOICES = {
     "planform": ((24, 12), "cells (chord, span)",
@@ -164,10 +165,10 @@ def fin_mesh() -> FinMesh:
         model, CHOICES["layers"][0], CHOICES["tps_thickness"][0])
     mats = [None, None]
     mats[TPS], mats[CC] = mt.SILICA_TPS_THERMAL, mt.CC_QISO_THERMAL
-    mesh = ThermalMesh(nodes, hexes, material, mats, faces)
-    stations = _station_map(nodes, {k: faces[k] for k in ("top", "bottom", "le")})
     kinds = ("top", "bottom", "le")
     wetted = np.vstack([faces[k] for k in kinds])
+    mesh = ThermalMesh(nodes, hexes, material, mats, {**faces, WETTED: wetted})
+    stations = _station_map(nodes, {k: faces[k] for k in kinds})
     return FinMesh(mesh, model, columns, cc_levels, wetted,
                    np.concatenate([stations[k] for k in kinds]),
                    np.concatenate([np.full(len(faces[k]), k) for k in kinds]))

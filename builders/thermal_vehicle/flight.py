@@ -296,7 +296,8 @@ def heated_flight(mesh, faces, face_station, component: str, history: FlightHist
                   times, scheme: str = "cn", dt: float | None = None, tol: float = 1e-4,
                   flux: str = "linearised"):
     """The FE conduction of ``mesh`` (:class:`hsv_cosim.builders.thermal.ThermalMesh`) along
-    ``history``: the wall ``faces`` (an (f, k) node array) take the heating FMU's flux of their
+    ``history``: the wall ``faces`` (a face-set name of ``mesh``, or an (f, k) node array) take
+    the heating FMU's flux of their
     station ``face_station`` (:class:`StationFlux`), adiabatic elsewhere; from ``T0`` at the
     history's start, snapshots at ``times`` (the first at the start). ``scheme``/``dt``/``tol``
     (K): :func:`hsv_cosim.builders.thermal.solve_transient`.
@@ -313,7 +314,7 @@ def heated_flight(mesh, faces, face_station, component: str, history: FlightHist
     heating), and the error is second order in the step where the law is smooth.
     Returns ``(t, T (k, nodes), law)``."""
     from ..thermal import Flux, solve_transient
-    faces = np.asarray(faces)
+    nodes = mesh.face_nodes(faces)      # a name keeps the faces' quadrature cached
     law = StationFlux(component, history, face_station)
     if flux == "implicit":
         t, T = solve_transient(mesh, T0, times, [Flux(faces, law, dq_dT=law.dq_dT)],
@@ -326,9 +327,10 @@ def heated_flight(mesh, faces, face_station, component: str, history: FlightHist
     out[0] = np.broadcast_to(np.asarray(T0, float), (mesh.n_nodes,))
     for i in range(1, len(times)):
         t0, t1, T = times[i - 1], times[i], out[i - 1]
-        tm, Tf0 = 0.5 * (t0 + t1), T[faces].mean(axis=1)
+        tm, Tf0 = 0.5 * (t0 + t1), T[nodes].mean(axis=1)
         q0, dq0 = law(tm, Tf0), law.dq_dT(tm, Tf0)
-        step = Flux(faces, lambda t, Tf: q0 + dq0 * (Tf - Tf0), dq_dT=lambda t, Tf: dq0)
+        step = Flux(faces, lambda t, Tf, q0=q0, dq0=dq0, Tf0=Tf0: q0 + dq0 * (Tf - Tf0),
+                    dq_dT=lambda t, Tf, dq0=dq0: dq0)
         out[i] = solve_transient(mesh, T, [t1], [step], scheme=scheme, dt=dt, tol=tol, t0=t0,
                                  newton="modified")[1][0]
     return times.copy(), out, law
