@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{3e2ae8b6-0e55-51c4-9efa-e542a66491eb}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4ed38e6f99e1" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{a90bdaa1-bb0b-45c4-4739-d2dd29df6746}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4ed38e6f99e1" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+4ed38e6f99e1" codeHash="4ed38e6f99e1ad67ba0f55437a3c846d0a8be26592be5edbc36cb4a0dcd4dd08" bundle="hsvlib_4ed38e6f99e1" pythonfmu="0.7.0" inputTiming="end" dataRecipe="03a5bc7b988c9fd1d47e2ce5d5189376915c173d4d00d5e831412c878ca1bd01"/>
+      <Build id="0.1.0+4ed38e6f99e1" codeHash="4ed38e6f99e1ad67ba0f55437a3c846d0a8be26592be5edbc36cb4a0dcd4dd08" bundle="hsvlib_4ed38e6f99e1" pythonfmu="0.7.0" inputTiming="end" dataRecipe="a4bbc21fcae9808d703ee8bd67471deed52b0c19028adc9cbdd641fd4373ff54"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

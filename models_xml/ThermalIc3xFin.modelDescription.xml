@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xFin" guid="{79381d68-c4a5-48eb-1693-43b374dadfa7}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+183c2f844048" description="POD thermal ROM (5 modes) of IC3X fin 1 (carbon-carbon with a 1 mm silica TPS; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K (StructIc3xFin's c), SVD-regression property ROM; the 36 HeatIc3xFin station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/fin.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xFin" guid="{903132be-f39d-a1ec-2cc4-0585d29763ee}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+183c2f844048" description="POD thermal ROM (5 modes) of IC3X fin 1 (carbon-carbon with a 1 mm silica TPS; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K (StructIc3xFin's c), SVD-regression property ROM; the 36 HeatIc3xFin station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/fin.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.1"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+183c2f844048" codeHash="183c2f8440481fa163e88c73f9661c4fa85d17a7840cdbab1c560faadb3b021a" bundle="hsvlib_183c2f844048" pythonfmu="0.7.0" dataRecipe="ea6aa5856671942e4dccc9a1929bbd0b108231f91797058493717e45b6d4a962"/>
+      <Build id="0.1.0+183c2f844048" codeHash="183c2f8440481fa163e88c73f9661c4fa85d17a7840cdbab1c560faadb3b021a" bundle="hsvlib_183c2f844048" pythonfmu="0.7.0" dataRecipe="57b49e0923735a9c0131bb038ed4ab22429dae4acaff3911f7ca0adf14b85c11"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
