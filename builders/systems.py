@@ -61,12 +61,21 @@ def ic3x_aeroelastic(models_xml: Path) -> ssp.System:
     fin aero's generalised forces on its root-motion shapes give the loads' resultant exactly);
     the fin aero sees each fin's elastic modes and its rigid motion with the body's elastic
     deformation at the root; port 2 carries the thrust."""
-    mds = load_model_descriptions(models_xml, ("SixDofBody", "AeroIc3xBody", "AeroIc3xFin",
-                                               "StructIc3xBody", "StructIc3xFin"))
-    fins = list(FIN_ROLL)
+    mds = load_model_descriptions(models_xml, AEROELASTIC_FMUS)
     b = SystemBuilder("ic3x_aeroelastic", "IC3X partitioned: 6-DOF body, body aero and free "
                                           "body modes as the main body; four fins as "
                                           "displacement-driven sub-bodies with their aero")
+    _add_aeroelastic(b, mds)
+    return b.system(0.0, 2.0, 0.001)
+
+
+AEROELASTIC_FMUS = ("SixDofBody", "AeroIc3xBody", "AeroIc3xFin", "StructIc3xBody",
+                    "StructIc3xFin")
+
+
+def _add_aeroelastic(b: SystemBuilder, mds: dict) -> None:
+    """The components and connections of :func:`ic3x_aeroelastic` added to ``b``."""
+    fins = list(FIN_ROLL)
     body = _level_flight(TRIM_FULL["alpha_deg"])
     for k, f in enumerate(fins):  # application points of the fin loads (ports 3-6), from the CG
         root = _fin_root(f)
@@ -113,7 +122,39 @@ def ic3x_aeroelastic(models_xml: Path) -> ssp.System:
         b.connect(f"{sf}.M_root", f"struct.M_{att}")
         b.connect(f"{sf}.F_root", f"body.F{port}")
         b.connect(f"{sf}.M_root", f"body.M{port}")
-    return b.system(0.0, 2.0, 0.001)
+
+
+def ic3x_aerothermoelastic(models_xml: Path) -> ssp.System:
+    """The aeroelastic IC3X of :func:`ic3x_aeroelastic` with its aerothermal loop (seed 4.3.4,
+    6.2.4): a heating FMU on the station edge conditions of the body aero and of each fin's aero
+    (HeatIc3xBody, HeatIc3xFin), fed with the freestream of the 6-DOF body and the wall
+    temperatures of its thermal ROM (ThermalIc3xBody, ThermalIc3xFin per fin), whose station heat
+    fluxes drive it; the thermal ROMs' mode coordinates are the structures' thermal inputs
+    ``c`` (their POD modes are the structures' thermal modes, about the structures' reference
+    temperature: builders/thermal_vehicle). The thermal ROMs start from the end of the 520 s
+    cruise (their datasets' ``a_init``). Which components are stepped at which rate is the
+    scenario's plan (the thermal window a multiple of the aeroelastic one)."""
+    mds = load_model_descriptions(models_xml, AEROELASTIC_FMUS + (
+        "HeatIc3xBody", "HeatIc3xFin", "ThermalIc3xBody", "ThermalIc3xFin"))
+    b = SystemBuilder("ic3x_aerothermoelastic",
+                      "IC3X partitioned and heated: the aeroelastic IC3X with heating and "
+                      "thermal ROMs of the body and the four fins")
+    _add_aeroelastic(b, mds)
+    for part, aero, struct, heating, rom in (
+            [("body", "aero", "struct", "HeatIc3xBody", "ThermalIc3xBody")]
+            + [(f, f"aero_{f}", f"struct_{f}", "HeatIc3xFin", "ThermalIc3xFin")
+               for f in FIN_ROLL]):
+        heat, therm = f"heat_{part}", f"therm_{part}"
+        b.add(heat, mds[heating])
+        b.add(therm, mds[rom])
+        for edge in ("p_e", "T_e", "M_e", "V_e"):
+            b.connect(f"{aero}.{edge}", f"{heat}.{edge}")
+        for src, dst in (("p_inf", "p_inf"), ("T_inf", "T_inf"), ("V", "V_inf")):
+            b.connect(f"body.{src}", f"{heat}.{dst}")
+        b.connect(f"{heat}.q_w", f"{therm}.q")   # the net flux: convection less radiation
+        b.connect(f"{therm}.T_wall", f"{heat}.T_w")
+        b.connect(f"{therm}.a", f"{struct}.c")
+    return b.system(0.0, 2.0, 0.01)
 
 
 def _fin_root(fin: str):
@@ -121,7 +162,8 @@ def _fin_root(fin: str):
     return mesh.hinges[fin][0]
 
 
-SYSTEMS = {"ic3x_rigid_glide": ic3x_rigid_glide, "ic3x_aeroelastic": ic3x_aeroelastic}
+SYSTEMS = {"ic3x_rigid_glide": ic3x_rigid_glide, "ic3x_aeroelastic": ic3x_aeroelastic,
+           "ic3x_aerothermoelastic": ic3x_aerothermoelastic}
 
 
 def write_systems(models_xml: Path) -> list[Path]:

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserElevon" guid="{58686b23-cd7c-c777-a188-833a16f40875}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+28e1fc2a1762" description="Aerodynamic loads of the left cruiser elevon (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserElevon" guid="{a0fcdf64-8c5e-8a36-4762-e5a16bb7ac98}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+41826511093c" description="Aerodynamic loads of the left cruiser elevon (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroCruiserElevon" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+28e1fc2a1762" codeHash="28e1fc2a1762d8a52bb6246262920c961cd6882675798bca8b2bf6109a55e2bf" bundle="hsvlib_28e1fc2a1762" pythonfmu="0.7.0" dataRecipe="c4944f4788ebf4e7cd49af689e9eedbd27e7d56c6995a7ab15b6e68c0e2a05f3"/>
+      <Build id="0.1.0+41826511093c" codeHash="41826511093cb5e6b93d9bafe29ab803fbc3f08b374380cee2b6818c6f0fc549" bundle="hsvlib_41826511093c" pythonfmu="0.7.0" dataRecipe="1bba30e782e445a6bf02c991a49e6d6e1f293ae3eefa124c4908df58450a0c2e"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserRudder" guid="{a3cb4325-29c3-5e86-74b0-5965fab41654}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+28e1fc2a1762" description="Aerodynamic loads of the left cruiser rudder (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserRudder" guid="{48523aeb-85fc-dcb0-e4b2-bcd1f8205137}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+41826511093c" description="Aerodynamic loads of the left cruiser rudder (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroCruiserRudder" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+28e1fc2a1762" codeHash="28e1fc2a1762d8a52bb6246262920c961cd6882675798bca8b2bf6109a55e2bf" bundle="hsvlib_28e1fc2a1762" pythonfmu="0.7.0" dataRecipe="641ef99ab06ddb29532fa55a07eef5cd9129c4d3a1a06764f79a2d3e68f68c28"/>
+      <Build id="0.1.0+41826511093c" codeHash="41826511093cb5e6b93d9bafe29ab803fbc3f08b374380cee2b6818c6f0fc549" bundle="hsvlib_41826511093c" pythonfmu="0.7.0" dataRecipe="4a0485d6138c14baa86050d50d06c97bd73647d31e5fd3779192c8b162a39f94"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserVehicle" guid="{3bb99965-9d89-8356-a038-3c3da55d3134}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+28e1fc2a1762" description="Aerodynamic loads of the the whole AFRL cruiser, rigid, for monolithic runs: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserVehicle" guid="{5b0eb1db-b435-a002-670b-806cc8da4d50}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+41826511093c" description="Aerodynamic loads of the the whole AFRL cruiser, rigid, for monolithic runs: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroCruiserVehicle" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+28e1fc2a1762" codeHash="28e1fc2a1762d8a52bb6246262920c961cd6882675798bca8b2bf6109a55e2bf" bundle="hsvlib_28e1fc2a1762" pythonfmu="0.7.0" dataRecipe="0fc26836817bfd84fe69731d48f74a2e518983a578bfaca0706d09121857569e"/>
+      <Build id="0.1.0+41826511093c" codeHash="41826511093cb5e6b93d9bafe29ab803fbc3f08b374380cee2b6818c6f0fc549" bundle="hsvlib_41826511093c" pythonfmu="0.7.0" dataRecipe="52cb0fd0f2c5270d9ab2ea6626c56d84da2a2ba7642a8ad2f10672af5eb4e778"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

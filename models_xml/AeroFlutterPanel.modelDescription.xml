@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanel" guid="{0157be85-add9-6db2-d7e5-8348db670bd2}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+28e1fc2a1762" description="Piston-theory loads on the 2-D flutter panel (a simply supported strip on the upper surface; builders/panel_datasets.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanel" guid="{59a4423b-da41-3cfb-0a40-5b72fd9d4dfe}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+41826511093c" description="Piston-theory loads on the 2-D flutter panel (a simply supported strip on the upper surface; builders/panel_datasets.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroFlutterPanel" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -46,7 +46,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+28e1fc2a1762" codeHash="28e1fc2a1762d8a52bb6246262920c961cd6882675798bca8b2bf6109a55e2bf" bundle="hsvlib_28e1fc2a1762" pythonfmu="0.7.0" dataRecipe="6bc843d6e189c5153b486d005c8c6049190d1ab74f9adef3e2a7c74c642df080"/>
+      <Build id="0.1.0+41826511093c" codeHash="41826511093cb5e6b93d9bafe29ab803fbc3f08b374380cee2b6818c6f0fc549" bundle="hsvlib_41826511093c" pythonfmu="0.7.0" dataRecipe="06d605626334e6d4ab38d9c8aa2a0a2ed55e153158cc0f5a43c247af57543d4f"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

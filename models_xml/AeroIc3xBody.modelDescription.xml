@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xBody" guid="{34e119eb-239a-ff3c-62ff-050c10bead35}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+28e1fc2a1762" description="Aerodynamic loads of the IC3X body (nose cap, power-law forebody, cylinder, base): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xBody" guid="{af87c18d-7534-0fdc-d65a-b4583342f99b}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+41826511093c" description="Aerodynamic loads of the IC3X body (nose cap, power-law forebody, cylinder, base): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+28e1fc2a1762" codeHash="28e1fc2a1762d8a52bb6246262920c961cd6882675798bca8b2bf6109a55e2bf" bundle="hsvlib_28e1fc2a1762" pythonfmu="0.7.0" dataRecipe="5706efe4931cce48b88f218d288a2671fbbf3ca24176eab28888dc965058e0e2"/>
+      <Build id="0.1.0+41826511093c" codeHash="41826511093cb5e6b93d9bafe29ab803fbc3f08b374380cee2b6818c6f0fc549" bundle="hsvlib_41826511093c" pythonfmu="0.7.0" dataRecipe="3a68d7fe4e229e47d58b05b18dc7210597484b807faca868175c9df23faf06d5"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xFin" guid="{53d48bcd-0c21-0adb-a732-ebb7c5731b02}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+28e1fc2a1762" description="Aerodynamic loads of the one IC3X all-movable fin (fin 1; the others by mount_roll): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xFin" guid="{1d314593-bc8b-df47-2c06-ae4337b82a74}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+41826511093c" description="Aerodynamic loads of the one IC3X all-movable fin (fin 1; the others by mount_roll): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+28e1fc2a1762" codeHash="28e1fc2a1762d8a52bb6246262920c961cd6882675798bca8b2bf6109a55e2bf" bundle="hsvlib_28e1fc2a1762" pythonfmu="0.7.0" dataRecipe="89849eba725ca4fc6a4e5011e84dc5080117d30c95296e11c4c0645177bf6619"/>
+      <Build id="0.1.0+41826511093c" codeHash="41826511093cb5e6b93d9bafe29ab803fbc3f08b374380cee2b6818c6f0fc549" bundle="hsvlib_41826511093c" pythonfmu="0.7.0" dataRecipe="ef55c30ef46e6b7ed93218022abc3f6e7c043ea00d669d8c81d4bf3be34f1d6b"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

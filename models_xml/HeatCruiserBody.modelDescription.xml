@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserBody" guid="{e6e17a10-4bd3-7cf8-4e3c-d3980117a272}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+7e17c4bedbc8" description="Aerodynamic heating at the heating stations of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserBody" guid="{16def398-bbe7-6c19-a994-53804cde4274}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+8248c7443104" description="Aerodynamic heating at the heating stations of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatCruiserBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+7e17c4bedbc8" codeHash="7e17c4bedbc867c509dab89001aab2bd85d75e43ac3b0411d6a3e6c7959663ac" bundle="hsvlib_7e17c4bedbc8" pythonfmu="0.7.0" dataRecipe="cf8c8e909fcf0787a54be47b355dffa85ef8eb95514fe52c50c5d36ce087e05d"/>
+      <Build id="0.1.0+8248c7443104" codeHash="8248c744310439ebf211d9ff792ae32e92ffcc847431cac987208212f28d6da0" bundle="hsvlib_8248c7443104" pythonfmu="0.7.0" dataRecipe="ad0a1bea847f24c1e744298169e5e9871a824cc5462b72a106f66b13793f04cf"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

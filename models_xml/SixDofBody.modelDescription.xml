@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="SixDofBody" guid="{6ba9436d-6117-4f40-f4e5-bef7d7e30c39}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+3089c63d743f" description="Main-body rigid-body flight mechanics: quaternion attitude, flat, round or WGS-84 rotating Earth with J2 gravity, 1976 U.S. Standard Atmosphere, Dormand-Prince 5(4) integration inside doStep (Klock 2017, section 4.3.1).">
+<fmiModelDescription fmiVersion="2.0" modelName="SixDofBody" guid="{0240bd2a-4658-9846-810d-65d49b468d9d}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4378d5a72bb4" description="Main-body rigid-body flight mechanics: quaternion attitude, flat, round or WGS-84 rotating Earth with J2 gravity, 1976 U.S. Standard Atmosphere, Dormand-Prince 5(4) integration inside doStep (Klock 2017, section 4.3.1).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="SixDofBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -65,7 +65,7 @@
   <DefaultExperiment startTime="0.0" stopTime="30.0" stepSize="0.01"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+3089c63d743f" codeHash="3089c63d743f643db43a87454a7c792aa3acb78bc3c73176726f978e210aa2f8" bundle="hsvlib_3089c63d743f" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+4378d5a72bb4" codeHash="4378d5a72bb4f5398169349d203081f9f51181a8f836d21f3926560d06f1a2b9" bundle="hsvlib_4378d5a72bb4" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

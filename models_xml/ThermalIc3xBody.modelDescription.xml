@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xBody" guid="{f19aec96-c22b-d749-c7f2-9d89e8c1dc64}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+868206cf1e7b" description="POD thermal ROM of the IC3X body (tungsten ballast, silica TPS, Ti-6Al-4V skin, steel casing; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K, SVD-regression property ROM; the 153 HeatIc3xBody station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/body.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xBody" guid="{a2f44286-5dae-41a5-531c-3dfe9063bf36}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4a4dddb43d93" description="POD thermal ROM of the IC3X body (tungsten ballast, silica TPS, Ti-6Al-4V skin, steel casing; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K, SVD-regression property ROM; the 153 HeatIc3xBody station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/body.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.1"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+868206cf1e7b" codeHash="868206cf1e7b4b316eff3494108f420af3b7ea1c27db5150d577d5d76abfc39c" bundle="hsvlib_868206cf1e7b" pythonfmu="0.7.0" dataRecipe="ba2739bb5c36504c81397623e7abd6c8cc12bf1e1e572097d5665baae1892b36"/>
+      <Build id="0.1.0+4a4dddb43d93" codeHash="4a4dddb43d93682a8df06b7739b4881f4545b2d969ab17d61b1d6398d80a6c96" bundle="hsvlib_4a4dddb43d93" pythonfmu="0.7.0" dataRecipe="bc42d27b27f9df1ad04b732990f9ac76f5251a445041ee1139026ca32ee4849e"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -494,45 +494,45 @@
       <Real start="1e-06" unit="K" min="1e-12" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[1]" valueReference="155" description="Initial thermal mode coordinate 1 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-43513.53643921618" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="-43512.32043082765" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[2]" valueReference="156" description="Initial thermal mode coordinate 2 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-2630.800557865019" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="-2630.708365023237" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[3]" valueReference="157" description="Initial thermal mode coordinate 3 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-791.8180363821576" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="-791.9335453360385" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[4]" valueReference="158" description="Initial thermal mode coordinate 4 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-1122.373056355424" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="-1122.417559246522" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[5]" valueReference="159" description="Initial thermal mode coordinate 5 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="687.2799975108726" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="687.3231218612013" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[6]" valueReference="160" description="Initial thermal mode coordinate 6 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="164.7595994508121" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="164.7881188564654" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[7]" valueReference="161" description="Initial thermal mode coordinate 7 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-99.78992946471737" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="-99.8079306914784" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a[1]" valueReference="162" description="Thermal mode coordinate 1 (POD mode about 293.15 K; training range [-45019.4, -28385.9] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[1]" valueReference="162" description="Thermal mode coordinate 1 (POD mode about 293.15 K; training range [-45018.2, -28384.8] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[2]" valueReference="163" description="Thermal mode coordinate 2 (POD mode about 293.15 K; training range [-3662.82, 8271.34] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[2]" valueReference="163" description="Thermal mode coordinate 2 (POD mode about 293.15 K; training range [-3662.7, 8271.09] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[3]" valueReference="164" description="Thermal mode coordinate 3 (POD mode about 293.15 K; training range [-2007.83, 1102.97] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[3]" valueReference="164" description="Thermal mode coordinate 3 (POD mode about 293.15 K; training range [-2008.01, 1103.06] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[4]" valueReference="165" description="Thermal mode coordinate 4 (POD mode about 293.15 K; training range [-1258.3, 372.777] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[4]" valueReference="165" description="Thermal mode coordinate 4 (POD mode about 293.15 K; training range [-1258.35, 372.802] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[5]" valueReference="166" description="Thermal mode coordinate 5 (POD mode about 293.15 K; training range [-266.258, 773.965] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[5]" valueReference="166" description="Thermal mode coordinate 5 (POD mode about 293.15 K; training range [-266.257, 774.012] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[6]" valueReference="167" description="Thermal mode coordinate 6 (POD mode about 293.15 K; training range [-242.16, 201.752] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[6]" valueReference="167" description="Thermal mode coordinate 6 (POD mode about 293.15 K; training range [-242.18, 201.785] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[7]" valueReference="168" description="Thermal mode coordinate 7 (POD mode about 293.15 K; training range [-141.536, 359.417] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[7]" valueReference="168" description="Thermal mode coordinate 7 (POD mode about 293.15 K; training range [-141.559, 359.45] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
     <ScalarVariable name="T_wall[1]" valueReference="169" description="Wall temperature at station stagnation" causality="output" variability="continuous">

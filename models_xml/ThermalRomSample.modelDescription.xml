@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{576db5e5-4943-c808-ca89-978baf0f0f45}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+183c2f844048" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{cd1dbd19-15b9-41da-5b25-7a6615bce35f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4a4dddb43d93" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalRomSample" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.125"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+183c2f844048" codeHash="183c2f8440481fa163e88c73f9661c4fa85d17a7840cdbab1c560faadb3b021a" bundle="hsvlib_183c2f844048" pythonfmu="0.7.0" dataRecipe="02cc0276240f520e91334ed3af6a5cc636f840f047ae5266252a721c376ee52b"/>
+      <Build id="0.1.0+4a4dddb43d93" codeHash="4a4dddb43d93682a8df06b7739b4881f4545b2d969ab17d61b1d6398d80a6c96" bundle="hsvlib_4a4dddb43d93" pythonfmu="0.7.0" dataRecipe="02cc0276240f520e91334ed3af6a5cc636f840f047ae5266252a721c376ee52b"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -89,19 +89,19 @@
       <Real start="1e-06" unit="K" min="1e-12" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[1]" valueReference="20" description="Initial thermal mode coordinate 1 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[2]" valueReference="21" description="Initial thermal mode coordinate 2 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[3]" valueReference="22" description="Initial thermal mode coordinate 3 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[4]" valueReference="23" description="Initial thermal mode coordinate 4 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[5]" valueReference="24" description="Initial thermal mode coordinate 5 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" unit="K" min="-10000.0" max="10000.0"/>
+      <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a[1]" valueReference="25" description="Thermal mode coordinate 1 (POD mode about 1260 K; training range [-191.745, 2109.19] K)" causality="output" variability="continuous">
       <Real unit="K"/>

@@ -94,3 +94,25 @@ def test_ic3x_aeroelastic_scenario_runs(built, tmp_path):
     assert np.all(np.abs(tip1) < 1e-3) and np.abs(tip1).max() > 1e-6     # small, but deflected
     h1, h2 = (np.abs(data[f"struct_fin{k}.hinge_moment"]).max() for k in (1, 2))
     assert h2 > 1.1 * h1                            # the lower fins carry more: the pairs differ
+
+
+def test_ic3x_aerothermoelastic_scenario_runs(built, tmp_path):
+    """The heated IC3X: 0.03 s (three thermal windows of ten aeroelastic windows each). The
+    aerothermal loop closes: the heating FMUs see the thermal ROMs' wall temperatures (the
+    tungsten nose near 1400 K after the cruise, so its net flux is far below the cold-wall
+    value), the ROMs take the heating's net fluxes, and the structures' thermal inputs are the
+    ROMs' coordinates: the fins start from the end of the cruise, about 1470 K, where
+    carbon-carbon is stiffer than cold (394 Hz against 385 Hz cold, builders/thermal_vehicle)."""
+    extra = ["heat_body.T_w[1]", "struct_fin1.c[1]"]
+    summary, data = _run_scenario(built, tmp_path, "ic3x_aerothermoelastic", 0.03, extra)
+    assert summary["windows"] == 3
+    np.testing.assert_allclose(data["heat_body.T_w[1]"], data["therm_body.T_wall[1]"],
+                               rtol=1e-12)
+    np.testing.assert_allclose(data["struct_fin1.c[1]"], data["therm_fin1.a[1]"], rtol=1e-12)
+    assert np.all((data["therm_body.T_wall[1]"] > 1300.0) & (data["therm_body.T_wall[1]"] < 1500.0))
+    # still heated, but above 1300 K the nose radiates more than 0.85 sigma 1300^4 = 137 kW/m^2
+    assert np.all(data["heat_body.q_w[1]"] > 0.0)
+    assert np.all(data["heat_body.q_w[1]"] < data["heat_body.q_stag"] - 1.0e5)
+    f1 = data["struct_fin1.omega_1"][1:] / (2.0 * np.pi)
+    assert np.all((f1 > 390.0) & (f1 < 400.0)), f1
+    assert np.all(data["therm_body.range_excess"] == 0.0)

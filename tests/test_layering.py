@@ -160,6 +160,8 @@ def test_wheel_holds_only_the_namespace_with_its_data(wheel):
     assert expected - inside == set(), "source files missing from the wheel"
     assert inside - expected == set(), "files in the wheel that are no source file"
     for data in ("models_xml/ic3x_rigid_glide.ssd", "models_xml/ic3x_aeroelastic.ssd",
+                 "models_xml/ic3x_aerothermoelastic.ssd",
+                 "models_xml/scenarios/ic3x_aerothermoelastic.toml",
                  "models_xml/SixDofBody.modelDescription.xml",
                  "models_xml/scenarios/ic3x_rigid_glide.toml",
                  "models_xml/scenarios/ic3x_aeroelastic_doublet.toml"):
@@ -206,7 +208,8 @@ def test_unzipped_wheel_runs_from_anywhere(wheel, tmp_path):
     assert got["files"] and all(Path(f).is_relative_to(site) for f in got["files"].values()), \
         [f for f in got["files"].values() if not Path(f).is_relative_to(site)]
     assert Path(got["scenario"]) == site / "hsv_cosim/models_xml/scenarios/ic3x_rigid_glide.toml"
-    assert got["scenarios"] == ["ic3x_aeroelastic_doublet", "ic3x_rigid_glide"]
+    assert got["scenarios"] == ["ic3x_aeroelastic_doublet", "ic3x_aerothermoelastic",
+                                "ic3x_rigid_glide"]
     assert Path(got["results"]) == cwd / "results" / "ic3x_rigid_glide.csv"
     assert got["fmu_dirs"] == [] and Path(got["fmu_dir"]) == cwd / "build" / "fmus"
     assert got["components"] == ["aero", "body"]

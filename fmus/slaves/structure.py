@@ -124,7 +124,7 @@ class ThermalCoordinates:
         st.c_shapes = names
         self.k_c = np.array([self.real(
             f"c[{j + 1}]", "input", 0.0, unit="K", min=-C_MAX, max=C_MAX,
-            description=f"Thermal mode coordinate {j + 1}, synthetic shape '{nm}' (amplitude "
+            description=f"Thermal mode coordinate {j + 1}, shape '{nm}' (amplitude "
                         f"in K; training range [{st.sur.lower[j]:g}, {st.sur.upper[j]:g}] K): "
                         + str(descr.get(nm, "")))
             for j, nm in enumerate(names)], dtype=np.intp)

@@ -44,9 +44,18 @@ from .base import FmuInputError, HsvSlave
 
 # Refused station flux: 1e8 W/m^2 is ten times the stagnation heating of a lunar-return capsule
 Q_MAX = 1.0e8  # W/m^2
-# Refused initial coordinate: the modes are orthonormal, so |a_j| bounds the spread it puts
-# between the nodes; 1e4 K is beyond any solid's range
-A_MAX = 1.0e4  # K
+# Refused initial coordinate: the modes are orthonormal over the V nodes, so a = Phi^T (T - T_ref)
+# and |a_j| <= ||T - T_ref||_2 <= sqrt(V) max|T - T_ref|; a field within 1e4 K of T_ref (beyond
+# any solid's range) has |a_j| <= 1e4 sqrt(V) K (rounded up to two digits: a start value must lie
+# inside its declared limits, and the vehicle ROMs start near -4e4 K)
+T_SPREAD_MAX = 1.0e4  # K
+
+
+def coordinate_limit(n_nodes: int) -> float:
+    """The declared bound of an initial mode coordinate on ``n_nodes`` nodes (K)."""
+    bound = T_SPREAD_MAX * float(np.sqrt(n_nodes))
+    scale = 10.0 ** (np.floor(np.log10(bound)) - 1)
+    return float(np.ceil(bound / scale) * scale)
 
 
 class ThermalRom(HsvSlave):
@@ -86,7 +95,8 @@ class ThermalRom(HsvSlave):
         self.k_tol = real("tol", "parameter", tr.TOL, unit="K", min=1e-12, max=1.0,
                           description="Fixed-point tolerance: the largest change of any nodal "
                                       "temperature between the last two iterates of a step")
-        self.k_a0 = self.real_array("a_start", n, "parameter", unit="K", min=-A_MAX, max=A_MAX,
+        a_max = coordinate_limit(d.node_modes.shape[0])
+        self.k_a0 = self.real_array("a_start", n, "parameter", unit="K", min=-a_max, max=a_max,
                                     description=lambda i: (
                                         f"Initial thermal mode coordinate {i + 1} (default: "
                                         f"the dataset's initial state)"))
