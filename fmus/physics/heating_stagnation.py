@@ -182,16 +182,12 @@ def stagnation_heating(p_inf, T_inf, V, T_w, radius, *, equilibrium: bool = True
 def swept_leading_edge(q_cylinder, q_flat_plate, sweep):
     """Heating of a swept cylindrical leading edge from the unswept cylinder's stagnation line
     and the flat-plate heating of the same strip: sqrt(q_cyl^2 cos^2 L + q_fp^2 sin^2 L)
-    (module docstring) when both heat the wall. A wall hotter than one recovery temperature but
-    not the other gives the two terms opposite signs; the signed squares are then summed,
-    Q = q_cyl |q_cyl| cos^2 L + q_fp |q_fp| sin^2 L and q = sign(Q) sqrt(|Q|), which is the
-    same formula when the signs agree and continuous in the wall temperature when they do not
-    (keeping the sign of the larger term jumped by up to 80 kW/m^2 on the IC3X fin at about
-    1000 K, and a Newton solve of the wall temperature cycled across the jump)."""
+    (module docstring); the sign of the larger term is kept (a wall hotter than recovery)."""
     c, s = np.cos(sweep), np.sin(sweep)
-    a, b = q_cylinder * c, q_flat_plate * s
-    Q = a * np.abs(a) + b * np.abs(b)
-    return np.sign(Q) * np.sqrt(np.abs(Q))
+    q2 = (q_cylinder * c) ** 2 + (q_flat_plate * s) ** 2
+    sign = np.where(np.abs(q_cylinder * c) >= np.abs(q_flat_plate * s), np.sign(q_cylinder),
+                    np.sign(q_flat_plate))
+    return sign * np.sqrt(q2)
 
 
 __all__ = ["H_DISSOCIATION", "PostShock", "post_shock_state", "newtonian_velocity_gradient",

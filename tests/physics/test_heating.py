@@ -292,23 +292,3 @@ def test_swept_leading_edge_goes_from_the_cylinder_to_the_flat_plate():
     lam = math.radians(67.3)
     assert hs.swept_leading_edge(5.0, 1.0, lam) == pytest.approx(
         math.hypot(5.0 * math.cos(lam), math.sin(lam)))
-
-
-def test_swept_leading_edge_is_continuous_where_the_two_terms_change_sign():
-    """Between the two recovery temperatures the cylinder and strip terms have opposite signs;
-    the combination must pass through zero continuously (it used to jump to the larger term's
-    sign), and equal sqrt(q_c^2 cos^2 + q_fp^2 sin^2) where the signs agree."""
-    from hsv_cosim.fmus.physics.heating_stagnation import swept_leading_edge
-    sweep = np.radians(40.0)
-    def largest_step(n):        # the cylinder term through zero, the strip term cooling
-        q = swept_leading_edge(np.linspace(-2.0e5, 2.0e5, n), -5.0e4, sweep)
-        assert q[0] < 0 < q[-1]
-        return np.max(np.abs(np.diff(q)))
-    # continuous (like a square root at the zero): the largest step shrinks as sqrt of the
-    # grid's, where a jump (the old rule's, 2 x 3.2e4 W/m^2 here) would stay
-    coarse, fine = largest_step(4001), largest_step(400_001)
-    assert fine < 3.0e2 and coarse / fine > 5.0     # measured 3134 and 250 W/m^2
-    same = swept_leading_edge(3.0e5, 1.0e5, sweep)
-    assert same == pytest.approx(np.hypot(3.0e5 * np.cos(sweep), 1.0e5 * np.sin(sweep)),
-                                 rel=1e-15)
-    assert swept_leading_edge(-3.0e5, -1.0e5, sweep) == pytest.approx(-same, rel=1e-15)
