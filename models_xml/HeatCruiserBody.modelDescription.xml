@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserBody" guid="{16def398-bbe7-6c19-a994-53804cde4274}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+8248c7443104" description="Aerodynamic heating at the heating stations of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserBody" guid="{71ed9c1a-5191-46cf-7cfb-5157f1f8ffd6}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+896cb877fb34" description="Aerodynamic heating at the heating stations of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatCruiserBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+8248c7443104" codeHash="8248c744310439ebf211d9ff792ae32e92ffcc847431cac987208212f28d6da0" bundle="hsvlib_8248c7443104" pythonfmu="0.7.0" dataRecipe="ad0a1bea847f24c1e744298169e5e9871a824cc5462b72a106f66b13793f04cf"/>
+      <Build id="0.1.0+896cb877fb34" codeHash="896cb877fb34350f25f9a4958e23afcba5d756705122f842368f5495de881478" bundle="hsvlib_896cb877fb34" pythonfmu="0.7.0" dataRecipe="ad0a1bea847f24c1e744298169e5e9871a824cc5462b72a106f66b13793f04cf"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

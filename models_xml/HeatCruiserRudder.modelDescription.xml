@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserRudder" guid="{c62b19a5-1189-2795-1a19-c5afae792196}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+8248c7443104" description="Aerodynamic heating at the heating stations of the left cruiser rudder (the right one by mirror_y): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserRudder" guid="{d8907f59-37ba-091a-931c-c6876b76bcb3}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+896cb877fb34" description="Aerodynamic heating at the heating stations of the left cruiser rudder (the right one by mirror_y): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatCruiserRudder" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+8248c7443104" codeHash="8248c744310439ebf211d9ff792ae32e92ffcc847431cac987208212f28d6da0" bundle="hsvlib_8248c7443104" pythonfmu="0.7.0" dataRecipe="c118444d10f49ea0bfd5c2f551e56a231153485b58d23f1812954be3d5285e77"/>
+      <Build id="0.1.0+896cb877fb34" codeHash="896cb877fb34350f25f9a4958e23afcba5d756705122f842368f5495de881478" bundle="hsvlib_896cb877fb34" pythonfmu="0.7.0" dataRecipe="c118444d10f49ea0bfd5c2f551e56a231153485b58d23f1812954be3d5285e77"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatIc3xBody" guid="{c33f3d54-5d8f-bf9a-b819-487a16b1ae84}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+8248c7443104" description="Aerodynamic heating at the heating stations of the IC3X body (nose cap, power-law forebody, cylinder, base): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatIc3xBody" guid="{c3b6e6d1-40e5-cd03-ba60-5266707ebf8f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+896cb877fb34" description="Aerodynamic heating at the heating stations of the IC3X body (nose cap, power-law forebody, cylinder, base): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+8248c7443104" codeHash="8248c744310439ebf211d9ff792ae32e92ffcc847431cac987208212f28d6da0" bundle="hsvlib_8248c7443104" pythonfmu="0.7.0" dataRecipe="c56218a180248587b452d9d3eaa8243a76a64298a2c856b16250efcf54633abe"/>
+      <Build id="0.1.0+896cb877fb34" codeHash="896cb877fb34350f25f9a4958e23afcba5d756705122f842368f5495de881478" bundle="hsvlib_896cb877fb34" pythonfmu="0.7.0" dataRecipe="c56218a180248587b452d9d3eaa8243a76a64298a2c856b16250efcf54633abe"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

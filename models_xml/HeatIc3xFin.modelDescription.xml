@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatIc3xFin" guid="{c9e6c111-4c02-711f-5b6e-b1bcee4ba883}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+8248c7443104" description="Aerodynamic heating at the heating stations of the one IC3X all-movable fin (fin 1; the others by mount_roll): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatIc3xFin" guid="{1d61a02a-1865-39b6-3459-a4aeb5b70679}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+896cb877fb34" description="Aerodynamic heating at the heating stations of the one IC3X all-movable fin (fin 1; the others by mount_roll): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+8248c7443104" codeHash="8248c744310439ebf211d9ff792ae32e92ffcc847431cac987208212f28d6da0" bundle="hsvlib_8248c7443104" pythonfmu="0.7.0" dataRecipe="d0521349c1f0e4e10959b7c1ea23364c6159a9047db95efd884c12f111400079"/>
+      <Build id="0.1.0+896cb877fb34" codeHash="896cb877fb34350f25f9a4958e23afcba5d756705122f842368f5495de881478" bundle="hsvlib_896cb877fb34" pythonfmu="0.7.0" dataRecipe="d0521349c1f0e4e10959b7c1ea23364c6159a9047db95efd884c12f111400079"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{15c3db5d-fee3-15cd-dbfb-b69529a9de90}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+191cef1cf50d" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{89926fe3-786d-a14b-146d-d5a747af76ab}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+191cef1cf50d" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+191cef1cf50d" codeHash="191cef1cf50d8865467dee8e0416ac54afbbf5ac0ade65951d86ab0180d45d18" bundle="hsvlib_191cef1cf50d" pythonfmu="0.7.0" inputTiming="end" dataRecipe="5078f464ccc5689102d165b6c9f0f8c1b5cb1ee25e5a601eb49c82cc725a6c99"/>
+      <Build id="0.1.0+191cef1cf50d" codeHash="191cef1cf50d8865467dee8e0416ac54afbbf5ac0ade65951d86ab0180d45d18" bundle="hsvlib_191cef1cf50d" pythonfmu="0.7.0" inputTiming="end" dataRecipe="19d4e91dd3c1af92f6ff42a702c0e892f645412fcbded71ff4884670ac891702"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

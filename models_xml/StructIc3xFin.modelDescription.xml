@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{dc0725bb-bfe7-182b-9d65-b094a4f7b91f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+191cef1cf50d" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{2d5b8953-e015-8ec9-d93b-e6e1345dce04}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+191cef1cf50d" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+191cef1cf50d" codeHash="191cef1cf50d8865467dee8e0416ac54afbbf5ac0ade65951d86ab0180d45d18" bundle="hsvlib_191cef1cf50d" pythonfmu="0.7.0" inputTiming="end" dataRecipe="883538e6d1671ab7bfb5e465f830ef196b72a7749a832916cfdbb319ed6b780d"/>
+      <Build id="0.1.0+191cef1cf50d" codeHash="191cef1cf50d8865467dee8e0416ac54afbbf5ac0ade65951d86ab0180d45d18" bundle="hsvlib_191cef1cf50d" pythonfmu="0.7.0" inputTiming="end" dataRecipe="a4bbc21fcae9808d703ee8bd67471deed52b0c19028adc9cbdd641fd4373ff54"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -326,19 +326,22 @@
     <ScalarVariable name="static_start" valueReference="92" description="Start from the static deflection under the loads of the first step (no start transient)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="c[1]" valueReference="93" description="Thermal mode coordinate 1, shape 'pod1' (amplitude in K; training range [-28867.6, 0] K): POD mode 1 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[1]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+    <ScalarVariable name="c[1]" valueReference="93" description="Thermal mode coordinate 1, shape 'pod1' (amplitude in K; training range [-28869.2, 0] K): POD mode 1 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[1]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[2]" valueReference="94" description="Thermal mode coordinate 2, shape 'pod2' (amplitude in K; training range [-6694.67, 2826.99] K): POD mode 2 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[2]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+    <ScalarVariable name="c[2]" valueReference="94" description="Thermal mode coordinate 2, shape 'pod2' (amplitude in K; training range [-6737.57, 2833.52] K): POD mode 2 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[2]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[3]" valueReference="95" description="Thermal mode coordinate 3, shape 'pod3' (amplitude in K; training range [-997.66, 1752.11] K): POD mode 3 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[3]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+    <ScalarVariable name="c[3]" valueReference="95" description="Thermal mode coordinate 3, shape 'pod3' (amplitude in K; training range [-1009.66, 1733.32] K): POD mode 3 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[3]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[4]" valueReference="96" description="Thermal mode coordinate 4, shape 'pod4' (amplitude in K; training range [-845.04, 205.596] K): POD mode 4 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[4]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+    <ScalarVariable name="c[4]" valueReference="96" description="Thermal mode coordinate 4, shape 'pod4' (amplitude in K; training range [-970.514, 213.97] K): POD mode 4 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[4]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_1" valueReference="97" description="First natural frequency of the current (thermally updated) reduced model" causality="output" variability="continuous">
+    <ScalarVariable name="c[5]" valueReference="97" description="Thermal mode coordinate 5, shape 'pod5' (amplitude in K; training range [-245.942, 694.656] K): POD mode 5 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[5]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+      <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_1" valueReference="98" description="First natural frequency of the current (thermally updated) reduced model" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -398,7 +401,7 @@
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="39"/>
@@ -455,7 +458,7 @@
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
-      <Unknown index="98"/>
+      <Unknown index="99"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

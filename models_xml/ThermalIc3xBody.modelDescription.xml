@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xBody" guid="{a2f44286-5dae-41a5-531c-3dfe9063bf36}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4a4dddb43d93" description="POD thermal ROM of the IC3X body (tungsten ballast, silica TPS, Ti-6Al-4V skin, steel casing; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K, SVD-regression property ROM; the 153 HeatIc3xBody station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/body.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xBody" guid="{779b638b-0d63-cebe-9d89-74e700c3a2b1}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4a4dddb43d93" description="POD thermal ROM of the IC3X body (tungsten ballast, silica TPS, Ti-6Al-4V skin, steel casing; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K, SVD-regression property ROM; the 153 HeatIc3xBody station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/body.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.1"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+4a4dddb43d93" codeHash="4a4dddb43d93682a8df06b7739b4881f4545b2d969ab17d61b1d6398d80a6c96" bundle="hsvlib_4a4dddb43d93" pythonfmu="0.7.0" dataRecipe="bc42d27b27f9df1ad04b732990f9ac76f5251a445041ee1139026ca32ee4849e"/>
+      <Build id="0.1.0+4a4dddb43d93" codeHash="4a4dddb43d93682a8df06b7739b4881f4545b2d969ab17d61b1d6398d80a6c96" bundle="hsvlib_4a4dddb43d93" pythonfmu="0.7.0" dataRecipe="73a5e52c01c7e114ea26c4da5d8c2624af8c9db25120d4657ad0ace3029fe0fe"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

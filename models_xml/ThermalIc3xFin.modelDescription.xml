@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xFin" guid="{d1132dde-ac29-d387-7c56-8dabd778d3a7}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4a4dddb43d93" description="POD thermal ROM (5 modes) of IC3X fin 1 (carbon-carbon with a 1 mm silica TPS; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K (StructIc3xFin's c), SVD-regression property ROM; the 36 HeatIc3xFin station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/fin.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xFin" guid="{36170df3-5fa8-e64b-eebf-aeaa20ac2e3d}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4a4dddb43d93" description="POD thermal ROM (5 modes) of IC3X fin 1 (carbon-carbon with a 1 mm silica TPS; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K (StructIc3xFin's c), SVD-regression property ROM; the 36 HeatIc3xFin station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/fin.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.1"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+4a4dddb43d93" codeHash="4a4dddb43d93682a8df06b7739b4881f4545b2d969ab17d61b1d6398d80a6c96" bundle="hsvlib_4a4dddb43d93" pythonfmu="0.7.0" dataRecipe="47262386e901a246a410bda63ac994dd57c3d55978016bcb084cd699aebcd5e3"/>
+      <Build id="0.1.0+4a4dddb43d93" codeHash="4a4dddb43d93682a8df06b7739b4881f4545b2d969ab17d61b1d6398d80a6c96" bundle="hsvlib_4a4dddb43d93" pythonfmu="0.7.0" dataRecipe="57b49e0923735a9c0131bb038ed4ab22429dae4acaff3911f7ca0adf14b85c11"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -143,174 +143,179 @@
       <Real start="1e-06" unit="K" min="1e-12" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[1]" valueReference="38" description="Initial thermal mode coordinate 1 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-27905.44740074898" unit="K" min="-410000.0" max="410000.0"/>
+      <Real start="-27905.24155304856" unit="K" min="-410000.0" max="410000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[2]" valueReference="39" description="Initial thermal mode coordinate 2 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1920.459453259837" unit="K" min="-410000.0" max="410000.0"/>
+      <Real start="1922.893186037586" unit="K" min="-410000.0" max="410000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[3]" valueReference="40" description="Initial thermal mode coordinate 3 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="675.0283653980468" unit="K" min="-410000.0" max="410000.0"/>
+      <Real start="678.0670459764835" unit="K" min="-410000.0" max="410000.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_start[4]" valueReference="41" description="Initial thermal mode coordinate 4 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-757.4871002457409" unit="K" min="-410000.0" max="410000.0"/>
+      <Real start="-871.806701255242" unit="K" min="-410000.0" max="410000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a[1]" valueReference="42" description="Thermal mode coordinate 1 (POD mode about 293.15 K; training range [-28867.6, -19710.5] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a_start[5]" valueReference="42" description="Initial thermal mode coordinate 5 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="616.2725836295224" unit="K" min="-410000.0" max="410000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="a[1]" valueReference="43" description="Thermal mode coordinate 1 (POD mode about 293.15 K; training range [-28869.2, -19692.3] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[2]" valueReference="43" description="Thermal mode coordinate 2 (POD mode about 293.15 K; training range [-6694.67, 2826.99] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[2]" valueReference="44" description="Thermal mode coordinate 2 (POD mode about 293.15 K; training range [-6737.57, 2833.52] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[3]" valueReference="44" description="Thermal mode coordinate 3 (POD mode about 293.15 K; training range [-997.66, 1752.11] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[3]" valueReference="45" description="Thermal mode coordinate 3 (POD mode about 293.15 K; training range [-1009.66, 1733.32] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[4]" valueReference="45" description="Thermal mode coordinate 4 (POD mode about 293.15 K; training range [-845.04, 205.596] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[4]" valueReference="46" description="Thermal mode coordinate 4 (POD mode about 293.15 K; training range [-970.514, 213.97] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[1]" valueReference="46" description="Wall temperature at station fin1_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="a[5]" valueReference="47" description="Thermal mode coordinate 5 (POD mode about 293.15 K; training range [-245.942, 694.656] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[2]" valueReference="47" description="Wall temperature at station fin1_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[1]" valueReference="48" description="Wall temperature at station fin1_le_s0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[3]" valueReference="48" description="Wall temperature at station fin1_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[2]" valueReference="49" description="Wall temperature at station fin1_p_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[4]" valueReference="49" description="Wall temperature at station fin1_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[3]" valueReference="50" description="Wall temperature at station fin1_p_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[5]" valueReference="50" description="Wall temperature at station fin1_p_s0_c3" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[4]" valueReference="51" description="Wall temperature at station fin1_p_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[6]" valueReference="51" description="Wall temperature at station fin1_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[5]" valueReference="52" description="Wall temperature at station fin1_p_s0_c3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[7]" valueReference="52" description="Wall temperature at station fin1_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[6]" valueReference="53" description="Wall temperature at station fin1_n_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[8]" valueReference="53" description="Wall temperature at station fin1_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[7]" valueReference="54" description="Wall temperature at station fin1_n_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[9]" valueReference="54" description="Wall temperature at station fin1_n_s0_c3" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[8]" valueReference="55" description="Wall temperature at station fin1_n_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[10]" valueReference="55" description="Wall temperature at station fin1_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[9]" valueReference="56" description="Wall temperature at station fin1_n_s0_c3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[11]" valueReference="56" description="Wall temperature at station fin1_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[10]" valueReference="57" description="Wall temperature at station fin1_le_s1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[12]" valueReference="57" description="Wall temperature at station fin1_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[11]" valueReference="58" description="Wall temperature at station fin1_p_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[13]" valueReference="58" description="Wall temperature at station fin1_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[12]" valueReference="59" description="Wall temperature at station fin1_p_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[14]" valueReference="59" description="Wall temperature at station fin1_p_s1_c3" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[13]" valueReference="60" description="Wall temperature at station fin1_p_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[15]" valueReference="60" description="Wall temperature at station fin1_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[14]" valueReference="61" description="Wall temperature at station fin1_p_s1_c3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[16]" valueReference="61" description="Wall temperature at station fin1_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[15]" valueReference="62" description="Wall temperature at station fin1_n_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[17]" valueReference="62" description="Wall temperature at station fin1_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[16]" valueReference="63" description="Wall temperature at station fin1_n_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[18]" valueReference="63" description="Wall temperature at station fin1_n_s1_c3" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[17]" valueReference="64" description="Wall temperature at station fin1_n_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[19]" valueReference="64" description="Wall temperature at station fin1_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[18]" valueReference="65" description="Wall temperature at station fin1_n_s1_c3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[20]" valueReference="65" description="Wall temperature at station fin1_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[19]" valueReference="66" description="Wall temperature at station fin1_le_s2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[21]" valueReference="66" description="Wall temperature at station fin1_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[20]" valueReference="67" description="Wall temperature at station fin1_p_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[22]" valueReference="67" description="Wall temperature at station fin1_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[21]" valueReference="68" description="Wall temperature at station fin1_p_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[23]" valueReference="68" description="Wall temperature at station fin1_p_s2_c3" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[22]" valueReference="69" description="Wall temperature at station fin1_p_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[24]" valueReference="69" description="Wall temperature at station fin1_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[23]" valueReference="70" description="Wall temperature at station fin1_p_s2_c3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[25]" valueReference="70" description="Wall temperature at station fin1_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[24]" valueReference="71" description="Wall temperature at station fin1_n_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[26]" valueReference="71" description="Wall temperature at station fin1_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[25]" valueReference="72" description="Wall temperature at station fin1_n_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[27]" valueReference="72" description="Wall temperature at station fin1_n_s2_c3" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[26]" valueReference="73" description="Wall temperature at station fin1_n_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[28]" valueReference="73" description="Wall temperature at station fin1_le_s3" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[27]" valueReference="74" description="Wall temperature at station fin1_n_s2_c3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[29]" valueReference="74" description="Wall temperature at station fin1_p_s3_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[28]" valueReference="75" description="Wall temperature at station fin1_le_s3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[30]" valueReference="75" description="Wall temperature at station fin1_p_s3_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[29]" valueReference="76" description="Wall temperature at station fin1_p_s3_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[31]" valueReference="76" description="Wall temperature at station fin1_p_s3_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[30]" valueReference="77" description="Wall temperature at station fin1_p_s3_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[32]" valueReference="77" description="Wall temperature at station fin1_p_s3_c3" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[31]" valueReference="78" description="Wall temperature at station fin1_p_s3_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[33]" valueReference="78" description="Wall temperature at station fin1_n_s3_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[32]" valueReference="79" description="Wall temperature at station fin1_p_s3_c3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[34]" valueReference="79" description="Wall temperature at station fin1_n_s3_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[33]" valueReference="80" description="Wall temperature at station fin1_n_s3_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[35]" valueReference="80" description="Wall temperature at station fin1_n_s3_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[34]" valueReference="81" description="Wall temperature at station fin1_n_s3_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_wall[36]" valueReference="81" description="Wall temperature at station fin1_n_s3_c3" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[35]" valueReference="82" description="Wall temperature at station fin1_n_s3_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_probe[1]" valueReference="82" description="Temperature at probe leading edge at mid-span, outer surface" causality="output" variability="continuous">
+    <ScalarVariable name="T_wall[36]" valueReference="83" description="Wall temperature at station fin1_n_s3_c3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_probe[2]" valueReference="83" description="Temperature at probe root at mid-chord, carbon-carbon mid-plane" causality="output" variability="continuous">
+    <ScalarVariable name="T_probe[1]" valueReference="84" description="Temperature at probe leading edge at mid-span, outer surface" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_probe[3]" valueReference="84" description="Temperature at probe tip at mid-chord, outer surface" causality="output" variability="continuous">
+    <ScalarVariable name="T_probe[2]" valueReference="85" description="Temperature at probe root at mid-chord, carbon-carbon mid-plane" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_probe[4]" valueReference="85" description="Temperature at probe bond line TPS / carbon-carbon at mid-chord, mid-span (upper side)" causality="output" variability="continuous">
+    <ScalarVariable name="T_probe[3]" valueReference="86" description="Temperature at probe tip at mid-chord, outer surface" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_min[1]" valueReference="86" description="Lowest temperature in TPS (Acusil-II)" causality="output" variability="continuous">
+    <ScalarVariable name="T_probe[4]" valueReference="87" description="Temperature at probe bond line TPS / carbon-carbon at mid-chord, mid-span (upper side)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_min[2]" valueReference="87" description="Lowest temperature in fin structure (CC-QISO)" causality="output" variability="continuous">
+    <ScalarVariable name="T_min[1]" valueReference="88" description="Lowest temperature in TPS (Acusil-II)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_max[1]" valueReference="88" description="Highest temperature in TPS (Acusil-II)" causality="output" variability="continuous">
+    <ScalarVariable name="T_min[2]" valueReference="89" description="Lowest temperature in fin structure (CC-QISO)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_max[2]" valueReference="89" description="Highest temperature in fin structure (CC-QISO)" causality="output" variability="continuous">
+    <ScalarVariable name="T_max[1]" valueReference="90" description="Highest temperature in TPS (Acusil-II)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="range_excess" valueReference="90" description="How far the coordinates are outside the property ROM's training range, in box widths (0 inside)" causality="output" variability="continuous">
+    <ScalarVariable name="T_max[2]" valueReference="91" description="Highest temperature in fin structure (CC-QISO)" causality="output" variability="continuous">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <ScalarVariable name="range_excess" valueReference="92" description="How far the coordinates are outside the property ROM's training range, in box widths (0 inside)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="out_of_range" valueReference="91" description="A coordinate is outside the property ROM's training range (its properties are held at the nearest trained point)" causality="output" variability="discrete">
+    <ScalarVariable name="out_of_range" valueReference="93" description="A coordinate is outside the property ROM's training range (its properties are held at the nearest trained point)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="iterations" valueReference="92" description="Most fixed-point iterations a substep of the last step took" causality="output" variability="discrete">
+    <ScalarVariable name="iterations" valueReference="94" description="Most fixed-point iterations a substep of the last step took" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
@@ -361,9 +366,10 @@
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
@@ -414,6 +420,8 @@
       <Unknown index="91"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
