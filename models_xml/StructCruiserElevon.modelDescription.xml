@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevon" guid="{0f399bed-3d81-b150-39ed-493b48e48740}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+191cef1cf50d" description="AFRL cruiser left elevon structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.1.2): three-level integration of its fixed-interface modes and static inertia shapes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevon" guid="{29e11695-4c99-74ed-bd1e-69652f91b792}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+b28362edb604" description="AFRL cruiser left elevon structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.1.2): three-level integration of its fixed-interface modes and static inertia shapes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructCruiserElevon" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -39,7 +39,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+191cef1cf50d" codeHash="191cef1cf50d8865467dee8e0416ac54afbbf5ac0ade65951d86ab0180d45d18" bundle="hsvlib_191cef1cf50d" pythonfmu="0.7.0" inputTiming="end" dataRecipe="f06457812cc73a9fe05ad82f8b5f08c3ab95c05d1344a68c47fc4797d477909a"/>
+      <Build id="0.1.0+b28362edb604" codeHash="b28362edb60495428d35f54a51f2cf538f91f92f53dadd55acdce693b88a1162" bundle="hsvlib_b28362edb604" pythonfmu="0.7.0" inputTiming="end" dataRecipe="f06457812cc73a9fe05ad82f8b5f08c3ab95c05d1344a68c47fc4797d477909a"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

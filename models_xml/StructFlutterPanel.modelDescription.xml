@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPanel" guid="{0db0f3dd-3d73-7239-d219-ec7de1efecf4}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+191cef1cf50d" description="The 2-D flutter panel's in-vacuo modes (free-body form, no damping).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPanel" guid="{1a29a140-cd61-d303-2605-69a22a49dc07}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+b28362edb604" description="The 2-D flutter panel's in-vacuo modes (free-body form, no damping).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructFlutterPanel" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -17,7 +17,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+191cef1cf50d" codeHash="191cef1cf50d8865467dee8e0416ac54afbbf5ac0ade65951d86ab0180d45d18" bundle="hsvlib_191cef1cf50d" pythonfmu="0.7.0" dataRecipe="52bfef6d197975c8c53e458dfec44343f5d8f822c321e0bece462fbb6d9538a2"/>
+      <Build id="0.1.0+b28362edb604" codeHash="b28362edb60495428d35f54a51f2cf538f91f92f53dadd55acdce693b88a1162" bundle="hsvlib_b28362edb604" pythonfmu="0.7.0" dataRecipe="52bfef6d197975c8c53e458dfec44343f5d8f822c321e0bece462fbb6d9538a2"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{89926fe3-786d-a14b-146d-d5a747af76ab}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+191cef1cf50d" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{c6d7abaa-d713-9453-eb78-6de010c94eed}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+b28362edb604" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+191cef1cf50d" codeHash="191cef1cf50d8865467dee8e0416ac54afbbf5ac0ade65951d86ab0180d45d18" bundle="hsvlib_191cef1cf50d" pythonfmu="0.7.0" inputTiming="end" dataRecipe="19d4e91dd3c1af92f6ff42a702c0e892f645412fcbded71ff4884670ac891702"/>
+      <Build id="0.1.0+b28362edb604" codeHash="b28362edb60495428d35f54a51f2cf538f91f92f53dadd55acdce693b88a1162" bundle="hsvlib_b28362edb604" pythonfmu="0.7.0" inputTiming="end" dataRecipe="19d4e91dd3c1af92f6ff42a702c0e892f645412fcbded71ff4884670ac891702"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -320,25 +320,25 @@
     <ScalarVariable name="static_start" valueReference="90" description="Start from the static deflection under the loads of the first step (no start transient)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="c[1]" valueReference="91" description="Thermal mode coordinate 1, shape 'pod1' (amplitude in K; training range [-45018.2, 0] K): ThermalIc3xBody a[1]: the coordinate of the body thermal ROM's POD mode 1 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+    <ScalarVariable name="c[1]" valueReference="91" description="Thermal mode coordinate 1, shape 'pod1' (amplitude in K; training range [-4.502e+04, 0] K): ThermalIc3xBody a[1]: the coordinate of the body thermal ROM's POD mode 1 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[2]" valueReference="92" description="Thermal mode coordinate 2, shape 'pod2' (amplitude in K; training range [-3662.7, 8271.09] K): ThermalIc3xBody a[2]: the coordinate of the body thermal ROM's POD mode 2 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+    <ScalarVariable name="c[2]" valueReference="92" description="Thermal mode coordinate 2, shape 'pod2' (amplitude in K; training range [-3663, 8271] K): ThermalIc3xBody a[2]: the coordinate of the body thermal ROM's POD mode 2 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[3]" valueReference="93" description="Thermal mode coordinate 3, shape 'pod3' (amplitude in K; training range [-2008.01, 1103.06] K): ThermalIc3xBody a[3]: the coordinate of the body thermal ROM's POD mode 3 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+    <ScalarVariable name="c[3]" valueReference="93" description="Thermal mode coordinate 3, shape 'pod3' (amplitude in K; training range [-2008, 1103] K): ThermalIc3xBody a[3]: the coordinate of the body thermal ROM's POD mode 3 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[4]" valueReference="94" description="Thermal mode coordinate 4, shape 'pod4' (amplitude in K; training range [-1258.35, 372.802] K): ThermalIc3xBody a[4]: the coordinate of the body thermal ROM's POD mode 4 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+    <ScalarVariable name="c[4]" valueReference="94" description="Thermal mode coordinate 4, shape 'pod4' (amplitude in K; training range [-1258, 372.8] K): ThermalIc3xBody a[4]: the coordinate of the body thermal ROM's POD mode 4 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[5]" valueReference="95" description="Thermal mode coordinate 5, shape 'pod5' (amplitude in K; training range [-266.257, 774.012] K): ThermalIc3xBody a[5]: the coordinate of the body thermal ROM's POD mode 5 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+    <ScalarVariable name="c[5]" valueReference="95" description="Thermal mode coordinate 5, shape 'pod5' (amplitude in K; training range [-266.3, 774] K): ThermalIc3xBody a[5]: the coordinate of the body thermal ROM's POD mode 5 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[6]" valueReference="96" description="Thermal mode coordinate 6, shape 'pod6' (amplitude in K; training range [-242.18, 201.785] K): ThermalIc3xBody a[6]: the coordinate of the body thermal ROM's POD mode 6 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+    <ScalarVariable name="c[6]" valueReference="96" description="Thermal mode coordinate 6, shape 'pod6' (amplitude in K; training range [-242.2, 201.8] K): ThermalIc3xBody a[6]: the coordinate of the body thermal ROM's POD mode 6 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[7]" valueReference="97" description="Thermal mode coordinate 7, shape 'pod7' (amplitude in K; training range [-141.559, 359.45] K): ThermalIc3xBody a[7]: the coordinate of the body thermal ROM's POD mode 7 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
+    <ScalarVariable name="c[7]" valueReference="97" description="Thermal mode coordinate 7, shape 'pod7' (amplitude in K; training range [-141.6, 359.4] K): ThermalIc3xBody a[7]: the coordinate of the body thermal ROM's POD mode 7 about 293.15 K (builders/thermal_vehicle/body.py)" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_1" valueReference="98" description="First natural frequency of the current (thermally updated) modal model" causality="output" variability="continuous">

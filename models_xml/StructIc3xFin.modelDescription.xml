@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{2d5b8953-e015-8ec9-d93b-e6e1345dce04}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+191cef1cf50d" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{c64f0d8c-8e02-1ab8-4491-17d54453cb06}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+b28362edb604" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+191cef1cf50d" codeHash="191cef1cf50d8865467dee8e0416ac54afbbf5ac0ade65951d86ab0180d45d18" bundle="hsvlib_191cef1cf50d" pythonfmu="0.7.0" inputTiming="end" dataRecipe="a4bbc21fcae9808d703ee8bd67471deed52b0c19028adc9cbdd641fd4373ff54"/>
+      <Build id="0.1.0+b28362edb604" codeHash="b28362edb60495428d35f54a51f2cf538f91f92f53dadd55acdce693b88a1162" bundle="hsvlib_b28362edb604" pythonfmu="0.7.0" inputTiming="end" dataRecipe="a4bbc21fcae9808d703ee8bd67471deed52b0c19028adc9cbdd641fd4373ff54"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -326,19 +326,19 @@
     <ScalarVariable name="static_start" valueReference="92" description="Start from the static deflection under the loads of the first step (no start transient)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="c[1]" valueReference="93" description="Thermal mode coordinate 1, shape 'pod1' (amplitude in K; training range [-28869.2, 0] K): POD mode 1 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[1]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+    <ScalarVariable name="c[1]" valueReference="93" description="Thermal mode coordinate 1, shape 'pod1' (amplitude in K; training range [-2.887e+04, 0] K): POD mode 1 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[1]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[2]" valueReference="94" description="Thermal mode coordinate 2, shape 'pod2' (amplitude in K; training range [-6737.57, 2833.52] K): POD mode 2 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[2]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+    <ScalarVariable name="c[2]" valueReference="94" description="Thermal mode coordinate 2, shape 'pod2' (amplitude in K; training range [-6738, 2834] K): POD mode 2 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[2]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[3]" valueReference="95" description="Thermal mode coordinate 3, shape 'pod3' (amplitude in K; training range [-1009.66, 1733.32] K): POD mode 3 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[3]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+    <ScalarVariable name="c[3]" valueReference="95" description="Thermal mode coordinate 3, shape 'pod3' (amplitude in K; training range [-1010, 1733] K): POD mode 3 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[3]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[4]" valueReference="96" description="Thermal mode coordinate 4, shape 'pod4' (amplitude in K; training range [-970.514, 213.97] K): POD mode 4 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[4]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+    <ScalarVariable name="c[4]" valueReference="96" description="Thermal mode coordinate 4, shape 'pod4' (amplitude in K; training range [-970.5, 214] K): POD mode 4 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[4]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c[5]" valueReference="97" description="Thermal mode coordinate 5, shape 'pod5' (amplitude in K; training range [-245.942, 694.656] K): POD mode 5 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[5]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
+    <ScalarVariable name="c[5]" valueReference="97" description="Thermal mode coordinate 5, shape 'pod5' (amplitude in K; training range [-245.9, 694.7] K): POD mode 5 of the IC3X fin's terminal-phase temperatures about 293.15 K (ThermalIc3xFin a[5]); the plate's mid-surface and top-minus-bottom carbon-carbon temperatures of the mode" causality="input" variability="continuous">
       <Real start="0" unit="K" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_1" valueReference="98" description="First natural frequency of the current (thermally updated) reduced model" causality="output" variability="continuous">

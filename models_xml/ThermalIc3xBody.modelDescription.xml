@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xBody" guid="{779b638b-0d63-cebe-9d89-74e700c3a2b1}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4a4dddb43d93" description="POD thermal ROM of the IC3X body (tungsten ballast, silica TPS, Ti-6Al-4V skin, steel casing; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K, SVD-regression property ROM; the 153 HeatIc3xBody station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/body.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xBody" guid="{c152800a-1e52-8c24-1265-ac932c7c6a83}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+74fe0250394c" description="POD thermal ROM of the IC3X body (tungsten ballast, silica TPS, Ti-6Al-4V skin, steel casing; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K, SVD-regression property ROM; the 153 HeatIc3xBody station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/body.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.1"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+4a4dddb43d93" codeHash="4a4dddb43d93682a8df06b7739b4881f4545b2d969ab17d61b1d6398d80a6c96" bundle="hsvlib_4a4dddb43d93" pythonfmu="0.7.0" dataRecipe="73a5e52c01c7e114ea26c4da5d8c2624af8c9db25120d4657ad0ace3029fe0fe"/>
+      <Build id="0.1.0+74fe0250394c" codeHash="74fe0250394ced45b5331545569f15672bf97fab3883be664fbe7a1a3f17b0e0" bundle="hsvlib_74fe0250394c" pythonfmu="0.7.0" dataRecipe="73a5e52c01c7e114ea26c4da5d8c2624af8c9db25120d4657ad0ace3029fe0fe"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -493,46 +493,46 @@
     <ScalarVariable name="tol" valueReference="154" description="Fixed-point tolerance: the largest change of any nodal temperature between the last two iterates of a step" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-06" unit="K" min="1e-12" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[1]" valueReference="155" description="Initial thermal mode coordinate 1 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-43512.32043082765" unit="K" min="-640000.0" max="640000.0"/>
+    <ScalarVariable name="da_start[1]" valueReference="155" description="Initial thermal mode coordinate 1 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[2]" valueReference="156" description="Initial thermal mode coordinate 2 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-2630.708365023237" unit="K" min="-640000.0" max="640000.0"/>
+    <ScalarVariable name="da_start[2]" valueReference="156" description="Initial thermal mode coordinate 2 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[3]" valueReference="157" description="Initial thermal mode coordinate 3 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-791.9335453360385" unit="K" min="-640000.0" max="640000.0"/>
+    <ScalarVariable name="da_start[3]" valueReference="157" description="Initial thermal mode coordinate 3 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[4]" valueReference="158" description="Initial thermal mode coordinate 4 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-1122.417559246522" unit="K" min="-640000.0" max="640000.0"/>
+    <ScalarVariable name="da_start[4]" valueReference="158" description="Initial thermal mode coordinate 4 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[5]" valueReference="159" description="Initial thermal mode coordinate 5 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="687.3231218612013" unit="K" min="-640000.0" max="640000.0"/>
+    <ScalarVariable name="da_start[5]" valueReference="159" description="Initial thermal mode coordinate 5 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[6]" valueReference="160" description="Initial thermal mode coordinate 6 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="164.7881188564654" unit="K" min="-640000.0" max="640000.0"/>
+    <ScalarVariable name="da_start[6]" valueReference="160" description="Initial thermal mode coordinate 6 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[7]" valueReference="161" description="Initial thermal mode coordinate 7 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-99.8079306914784" unit="K" min="-640000.0" max="640000.0"/>
+    <ScalarVariable name="da_start[7]" valueReference="161" description="Initial thermal mode coordinate 7 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-640000.0" max="640000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a[1]" valueReference="162" description="Thermal mode coordinate 1 (POD mode about 293.15 K; training range [-45018.2, -28384.8] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[1]" valueReference="162" description="Thermal mode coordinate 1 (POD mode about 293.15 K; training range [-4.502e+04, -2.838e+04] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[2]" valueReference="163" description="Thermal mode coordinate 2 (POD mode about 293.15 K; training range [-3662.7, 8271.09] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[2]" valueReference="163" description="Thermal mode coordinate 2 (POD mode about 293.15 K; training range [-3663, 8271] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[3]" valueReference="164" description="Thermal mode coordinate 3 (POD mode about 293.15 K; training range [-2008.01, 1103.06] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[3]" valueReference="164" description="Thermal mode coordinate 3 (POD mode about 293.15 K; training range [-2008, 1103] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[4]" valueReference="165" description="Thermal mode coordinate 4 (POD mode about 293.15 K; training range [-1258.35, 372.802] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[4]" valueReference="165" description="Thermal mode coordinate 4 (POD mode about 293.15 K; training range [-1258, 372.8] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[5]" valueReference="166" description="Thermal mode coordinate 5 (POD mode about 293.15 K; training range [-266.257, 774.012] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[5]" valueReference="166" description="Thermal mode coordinate 5 (POD mode about 293.15 K; training range [-266.3, 774] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[6]" valueReference="167" description="Thermal mode coordinate 6 (POD mode about 293.15 K; training range [-242.18, 201.785] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[6]" valueReference="167" description="Thermal mode coordinate 6 (POD mode about 293.15 K; training range [-242.2, 201.8] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[7]" valueReference="168" description="Thermal mode coordinate 7 (POD mode about 293.15 K; training range [-141.559, 359.45] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[7]" valueReference="168" description="Thermal mode coordinate 7 (POD mode about 293.15 K; training range [-141.6, 359.4] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
     <ScalarVariable name="T_wall[1]" valueReference="169" description="Wall temperature at station stagnation" causality="output" variability="continuous">

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xFin" guid="{36170df3-5fa8-e64b-eebf-aeaa20ac2e3d}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4a4dddb43d93" description="POD thermal ROM (5 modes) of IC3X fin 1 (carbon-carbon with a 1 mm silica TPS; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K (StructIc3xFin's c), SVD-regression property ROM; the 36 HeatIc3xFin station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/fin.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xFin" guid="{6657b137-6a16-fff4-b09b-d02600c59e99}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+74fe0250394c" description="POD thermal ROM (5 modes) of IC3X fin 1 (carbon-carbon with a 1 mm silica TPS; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K (StructIc3xFin's c), SVD-regression property ROM; the 36 HeatIc3xFin station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/fin.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.1"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+4a4dddb43d93" codeHash="4a4dddb43d93682a8df06b7739b4881f4545b2d969ab17d61b1d6398d80a6c96" bundle="hsvlib_4a4dddb43d93" pythonfmu="0.7.0" dataRecipe="57b49e0923735a9c0131bb038ed4ab22429dae4acaff3911f7ca0adf14b85c11"/>
+      <Build id="0.1.0+74fe0250394c" codeHash="74fe0250394ced45b5331545569f15672bf97fab3883be664fbe7a1a3f17b0e0" bundle="hsvlib_74fe0250394c" pythonfmu="0.7.0" dataRecipe="57b49e0923735a9c0131bb038ed4ab22429dae4acaff3911f7ca0adf14b85c11"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -142,34 +142,34 @@
     <ScalarVariable name="tol" valueReference="37" description="Fixed-point tolerance: the largest change of any nodal temperature between the last two iterates of a step" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-06" unit="K" min="1e-12" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[1]" valueReference="38" description="Initial thermal mode coordinate 1 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-27905.24155304856" unit="K" min="-410000.0" max="410000.0"/>
+    <ScalarVariable name="da_start[1]" valueReference="38" description="Initial thermal mode coordinate 1 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-410000.0" max="410000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[2]" valueReference="39" description="Initial thermal mode coordinate 2 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1922.893186037586" unit="K" min="-410000.0" max="410000.0"/>
+    <ScalarVariable name="da_start[2]" valueReference="39" description="Initial thermal mode coordinate 2 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-410000.0" max="410000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[3]" valueReference="40" description="Initial thermal mode coordinate 3 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="678.0670459764835" unit="K" min="-410000.0" max="410000.0"/>
+    <ScalarVariable name="da_start[3]" valueReference="40" description="Initial thermal mode coordinate 3 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-410000.0" max="410000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[4]" valueReference="41" description="Initial thermal mode coordinate 4 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-871.806701255242" unit="K" min="-410000.0" max="410000.0"/>
+    <ScalarVariable name="da_start[4]" valueReference="41" description="Initial thermal mode coordinate 4 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-410000.0" max="410000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[5]" valueReference="42" description="Initial thermal mode coordinate 5 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="616.2725836295224" unit="K" min="-410000.0" max="410000.0"/>
+    <ScalarVariable name="da_start[5]" valueReference="42" description="Initial thermal mode coordinate 5 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="K" min="-410000.0" max="410000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a[1]" valueReference="43" description="Thermal mode coordinate 1 (POD mode about 293.15 K; training range [-28869.2, -19692.3] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[1]" valueReference="43" description="Thermal mode coordinate 1 (POD mode about 293.15 K; training range [-2.887e+04, -1.969e+04] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[2]" valueReference="44" description="Thermal mode coordinate 2 (POD mode about 293.15 K; training range [-6737.57, 2833.52] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[2]" valueReference="44" description="Thermal mode coordinate 2 (POD mode about 293.15 K; training range [-6738, 2834] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[3]" valueReference="45" description="Thermal mode coordinate 3 (POD mode about 293.15 K; training range [-1009.66, 1733.32] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[3]" valueReference="45" description="Thermal mode coordinate 3 (POD mode about 293.15 K; training range [-1010, 1733] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[4]" valueReference="46" description="Thermal mode coordinate 4 (POD mode about 293.15 K; training range [-970.514, 213.97] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[4]" valueReference="46" description="Thermal mode coordinate 4 (POD mode about 293.15 K; training range [-970.5, 214] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[5]" valueReference="47" description="Thermal mode coordinate 5 (POD mode about 293.15 K; training range [-245.942, 694.656] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[5]" valueReference="47" description="Thermal mode coordinate 5 (POD mode about 293.15 K; training range [-245.9, 694.7] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
     <ScalarVariable name="T_wall[1]" valueReference="48" description="Wall temperature at station fin1_le_s0" causality="output" variability="continuous">

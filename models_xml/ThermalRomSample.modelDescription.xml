@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{cd1dbd19-15b9-41da-5b25-7a6615bce35f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+4a4dddb43d93" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{f21909d4-3c7e-0eae-3ed5-10583e7c7082}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+74fe0250394c" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalRomSample" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.125"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+4a4dddb43d93" codeHash="4a4dddb43d93682a8df06b7739b4881f4545b2d969ab17d61b1d6398d80a6c96" bundle="hsvlib_4a4dddb43d93" pythonfmu="0.7.0" dataRecipe="02cc0276240f520e91334ed3af6a5cc636f840f047ae5266252a721c376ee52b"/>
+      <Build id="0.1.0+74fe0250394c" codeHash="74fe0250394ced45b5331545569f15672bf97fab3883be664fbe7a1a3f17b0e0" bundle="hsvlib_74fe0250394c" pythonfmu="0.7.0" dataRecipe="02cc0276240f520e91334ed3af6a5cc636f840f047ae5266252a721c376ee52b"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -88,34 +88,34 @@
     <ScalarVariable name="tol" valueReference="19" description="Fixed-point tolerance: the largest change of any nodal temperature between the last two iterates of a step" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-06" unit="K" min="1e-12" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[1]" valueReference="20" description="Initial thermal mode coordinate 1 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="da_start[1]" valueReference="20" description="Initial thermal mode coordinate 1 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[2]" valueReference="21" description="Initial thermal mode coordinate 2 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="da_start[2]" valueReference="21" description="Initial thermal mode coordinate 2 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[3]" valueReference="22" description="Initial thermal mode coordinate 3 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="da_start[3]" valueReference="22" description="Initial thermal mode coordinate 3 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[4]" valueReference="23" description="Initial thermal mode coordinate 4 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="da_start[4]" valueReference="23" description="Initial thermal mode coordinate 4 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a_start[5]" valueReference="24" description="Initial thermal mode coordinate 5 (default: the dataset's initial state)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="da_start[5]" valueReference="24" description="Initial thermal mode coordinate 5 less the dataset's initial state (0: start from it)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="K" min="-180000.0" max="180000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="a[1]" valueReference="25" description="Thermal mode coordinate 1 (POD mode about 1260 K; training range [-191.745, 2109.19] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[1]" valueReference="25" description="Thermal mode coordinate 1 (POD mode about 1260 K; training range [-191.7, 2109] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[2]" valueReference="26" description="Thermal mode coordinate 2 (POD mode about 1260 K; training range [-218.546, 159.096] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[2]" valueReference="26" description="Thermal mode coordinate 2 (POD mode about 1260 K; training range [-218.5, 159.1] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[3]" valueReference="27" description="Thermal mode coordinate 3 (POD mode about 1260 K; training range [-74.3794, 31.7791] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[3]" valueReference="27" description="Thermal mode coordinate 3 (POD mode about 1260 K; training range [-74.38, 31.78] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[4]" valueReference="28" description="Thermal mode coordinate 4 (POD mode about 1260 K; training range [-16.5776, 37.736] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[4]" valueReference="28" description="Thermal mode coordinate 4 (POD mode about 1260 K; training range [-16.58, 37.74] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="a[5]" valueReference="29" description="Thermal mode coordinate 5 (POD mode about 1260 K; training range [-19.2507, 8.31756] K)" causality="output" variability="continuous">
+    <ScalarVariable name="a[5]" valueReference="29" description="Thermal mode coordinate 5 (POD mode about 1260 K; training range [-19.25, 8.318] K)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
     <ScalarVariable name="T_wall[1]" valueReference="30" description="Wall temperature at station wall1 (s = 1.50 mm)" causality="output" variability="continuous">

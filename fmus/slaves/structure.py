@@ -125,7 +125,7 @@ class ThermalCoordinates:
         self.k_c = np.array([self.real(
             f"c[{j + 1}]", "input", 0.0, unit="K", min=-C_MAX, max=C_MAX,
             description=f"Thermal mode coordinate {j + 1}, shape '{nm}' (amplitude "
-                        f"in K; training range [{st.sur.lower[j]:g}, {st.sur.upper[j]:g}] K): "
+                        f"in K; training range [{st.sur.lower[j]:.4g}, {st.sur.upper[j]:.4g}] K): "
                         + str(descr.get(nm, "")))
             for j, nm in enumerate(names)], dtype=np.intp)
         st.k_ref = np.array(k_ref, dtype=float)

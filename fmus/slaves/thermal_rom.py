@@ -3,8 +3,9 @@
 A thin FMI shell over :mod:`..physics.thermal_rom`, configured entirely by its dataset
 (:class:`..datasets.ThermalRomDataset`): the station heat fluxes ``q[1..N]`` come in (W/m^2,
 positive into the wall), are mapped onto the modes by the dataset's ``Phi^T B`` and drive the
-generalised heat equation from the coordinates ``a_start`` (default: the dataset's initial
-state), stepped by Crank-Nicolson in substeps of at most ``max_substep`` with the property ROM
+generalised heat equation from the coordinates ``a_init + da_start`` (the dataset's initial
+state, offset by the parameters ``da_start``, 0 by default), stepped by Crank-Nicolson in
+substeps of at most ``max_substep`` with the property ROM
 (C_r, K_r, g_r of the modal coordinates) evaluated at each step's midpoint in a fixed-point loop
 to ``tol`` (K), started from the last two substeps' rates extrapolated (kept in the FMU state,
 so a rollback restores them too). A substep whose loop does not converge is halved, up to
@@ -96,15 +97,16 @@ class ThermalRom(HsvSlave):
                           description="Fixed-point tolerance: the largest change of any nodal "
                                       "temperature between the last two iterates of a step")
         a_max = coordinate_limit(d.node_modes.shape[0])
-        self.k_a0 = self.real_array("a_start", n, "parameter", unit="K", min=-a_max, max=a_max,
+        # an offset from the dataset's initial state, not the state itself: a start value in the
+        # model description must not carry the computed data's last bits (they differ between
+        # machines, and the description is in the GUID)
+        self.k_a0 = self.real_array("da_start", n, "parameter", unit="K", min=-a_max, max=a_max,
                                     description=lambda i: (
-                                        f"Initial thermal mode coordinate {i + 1} (default: "
-                                        f"the dataset's initial state)"))
-        for k, v in zip(self.k_a0, st.a_init):
-            self._r[k] = float(v)             # the dataset's initial state is the default
+                                        f"Initial thermal mode coordinate {i + 1} less the "
+                                        "dataset's initial state (0: start from it)"))
         self.o_a = self.real_array("a", n, "output", unit="K", description=lambda i: (
             f"Thermal mode coordinate {i + 1} (POD mode about {d.T_ref:g} K; training range "
-            f"[{d.lower[i]:.6g}, {d.upper[i]:.6g}] K)"))
+            f"[{d.lower[i]:.4g}, {d.upper[i]:.4g}] K)"))
         self.o_wall = self.real_array("T_wall", len(d.station_names), "output", unit="K",
                                       description=lambda i: f"Wall temperature at station "
                                                             f"{d.station_names[i]}")
@@ -133,7 +135,7 @@ class ThermalRom(HsvSlave):
 
     # ------------------------------------------------------------------ FMI life cycle
     def initialize(self):
-        self.a = self.r[self.k_a0].copy()
+        self.a = self.static.a_init + self.r[self.k_a0]
         self.history = None
         self.warned = False
         self._write_outputs(self.a)

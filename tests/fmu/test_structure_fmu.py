@@ -292,7 +292,7 @@ def test_thermal_inputs_are_described_in_kelvin(built):
     assert [v.unit for v in c] == ["K"] * 5
     for j, v in enumerate(c):
         assert f"'pod{j + 1}'" in v.description and f"ThermalIc3xFin a[{j + 1}]" in v.description
-        assert f"[{tb.lower[j]:g}, {tb.upper[j]:g}] K" in v.description
+        assert f"[{tb.lower[j]:.4g}, {tb.upper[j]:.4g}] K" in v.description
     inst.close()
 
 

@@ -125,8 +125,8 @@ def test_nan_flux_and_start_temperature_are_refused_naming_them(built):
         inst.fmu.setupExperiment(startTime=0.0)
         inst.fmu.enterInitializationMode()
         with pytest.raises(FMICallException):
-            inst.set({"a_start[2]": float("nan")})
-        assert "a_start[2] = nan is not a finite number" in _last_error(inst)
+            inst.set({"da_start[2]": float("nan")})
+        assert "da_start[2] = nan is not a finite number" in _last_error(inst)
         inst.fmu.exitInitializationMode()
         with pytest.raises(FMICallException):
             inst.set({"q[3]": float("nan")})
@@ -139,7 +139,7 @@ def test_nan_flux_and_start_temperature_are_refused_naming_them(built):
 def test_negative_start_temperature_is_an_error_naming_the_start(built):
     """Start coordinates inside their declared limits whose field has a negative absolute
     temperature at a node: fmi2ExitInitializationMode fails, naming the temperature and the
-    a_start inputs that caused it."""
+    da_start inputs that caused it."""
     d = _dataset(built[NAME])
     node = int(np.argmax(np.abs(d.node_modes).sum(axis=1)))
     a = -9e3 * np.sign(d.node_modes[node])          # |a_j| within the limits (1e4 K)
@@ -147,11 +147,11 @@ def test_negative_start_temperature_is_an_error_naming_the_start(built):
     with Instance(built[NAME]) as inst:
         inst.fmu.setupExperiment(startTime=0.0)
         inst.fmu.enterInitializationMode()
-        inst.set({f"a_start[{j + 1}]": float(v) for j, v in enumerate(a)})
+        inst.set({f"da_start[{j + 1}]": float(v) for j, v in enumerate(a - d.a_init)})
         with pytest.raises(FMICallException):
             inst.fmu.exitInitializationMode()
         msg = _last_error(inst)
-    assert "not a positive absolute temperature" in msg and "a_start[" in msg, msg
+    assert "not a positive absolute temperature" in msg and "da_start[" in msg, msg
 
 
 def test_step_to_a_negative_temperature_is_an_error_and_rolled_back(built):
