@@ -106,9 +106,13 @@ def test_ic3x_aerothermoelastic_scenario_runs(built, tmp_path):
     extra = ["heat_body.T_w[1]", "struct_fin1.c[1]"]
     summary, data = _run_scenario(built, tmp_path, "ic3x_aerothermoelastic", 0.03, extra)
     assert summary["windows"] == 3
-    np.testing.assert_allclose(data["heat_body.T_w[1]"], data["therm_body.T_wall[1]"],
+    # explicit, in the plan's order: the aeroelastic loop and the heating take the ROMs' values
+    # of the window start, so at each communication point they hold the previous one's
+    np.testing.assert_allclose(data["heat_body.T_w[1]"][1:], data["therm_body.T_wall[1]"][:-1],
                                rtol=1e-12)
-    np.testing.assert_allclose(data["struct_fin1.c[1]"], data["therm_fin1.a[1]"], rtol=1e-12)
+    np.testing.assert_allclose(data["struct_fin1.c[1]"][1:], data["therm_fin1.a[1]"][:-1],
+                               rtol=1e-12)
+    assert data["heat_body.T_w[1]"][0] == data["therm_body.T_wall[1]"][0]
     assert np.all((data["therm_body.T_wall[1]"] > 1300.0) & (data["therm_body.T_wall[1]"] < 1500.0))
     # still heated, but above 1300 K the nose radiates more than 0.85 sigma 1300^4 = 137 kW/m^2
     assert np.all(data["heat_body.q_w[1]"] > 0.0)
