@@ -3,7 +3,6 @@ judged, the JUnit file CI systems read, and ``hsv run``'s table and exit status.
 from __future__ import annotations
 
 import json
-import shutil
 from pathlib import Path
 
 import pytest
@@ -12,8 +11,8 @@ from lxml import etree
 from hsv_cosim.master import expectations as ex
 from hsv_cosim.master.cli import main
 from hsv_cosim.master.scenario import ScenarioError, load_scenario
+from tests.master.test_scenario import IMPLICIT, scenario
 
-DATA = Path(__file__).resolve().parent / "data"
 SRC = "s.toml"
 
 
@@ -117,22 +116,8 @@ def test_the_wall_time_budget_is_a_warning_in_the_table_and_the_junit_file(resul
 
 
 # ---------------------------------------------------------------- hsv run, end to end
-RUN = """
-[experiment]
-stop = 2.0
-step = 0.05
-[plan]
-root = "root"
-[plan.groups.root]
-members = ["m1", "m2"]
-coupling = "implicit"
-acceleration = "iqn-ils"
-[[plan.groups.root.convergence]]
-atol = 1e-10
-rtol = 1e-10
-[output]
-variables = ["m1.v"]
-"""
+# the implicit two-mass run of test_scenario, recording only m1.v
+RUN = IMPLICIT + '[output]\nvariables = ["m1.v"]\n'
 # the two undamped masses start with the first one displaced by 1 m: the energy of that
 # displacement bounds both positions; the first mass swings through zero within the run
 PASSING = """
@@ -154,11 +139,7 @@ reason = "wrong on purpose: the mass swings through zero"
 
 
 def _scenario(tmp_path, test_fmus, body: str) -> Path:
-    shutil.copy(DATA / "two_mass.ssd", tmp_path / "two_mass.ssd")
-    path = tmp_path / "s.toml"
-    path.write_text(f'system = "two_mass.ssd"\nfmu_dirs = ["{Path(test_fmus["Mass"]).parent}"]\n'
-                    + RUN + body)
-    return path
+    return scenario(tmp_path, test_fmus, RUN + body)
 
 
 @pytest.mark.parametrize("body, status, last", [
