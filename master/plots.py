@@ -262,7 +262,7 @@ def run_info(csv_path: Path, scenario: Path | None) -> RunInfo:
 # ---------------------------------------------------------------------------------------------
 # figures
 # ---------------------------------------------------------------------------------------------
-def _plain_numbers(axis) -> None:
+def plain_numbers(axis) -> None:
     """Tick labels without offset, multiplier or floating-point noise (0.001, not
     0.0010000000000002; 22900, not 1e4 + 2.29)."""
     from matplotlib.ticker import FuncFormatter
@@ -340,7 +340,7 @@ def _draw_map(ax, time, data, panel: list[Quantity]) -> None:
     bar = ax.figure.colorbar(mesh, ax=ax, pad=0.01, aspect=12)
     bar.set_label(f"[{unit_text(panel[0].unit)}]" if panel[0].unit else "", fontsize=8)
     bar.ax.tick_params(labelsize=7)
-    _plain_numbers(bar.ax.yaxis)
+    plain_numbers(bar.ax.yaxis)
     base = split_index(panel[0].column.split(".", 1)[1])[0]
     ax.set_title(title, loc="left", fontsize=9)
     ax.set_title(_columns_text(panel), loc="right", fontsize=7, color="0.45")
@@ -364,14 +364,14 @@ def _draw_panel(ax, time, data, panel: list[Quantity]) -> None:
     ax.set_title(title, loc="left", fontsize=9)
     ax.set_title(_columns_text(panel), loc="right", fontsize=7, color="0.45")
     ax.set_ylabel(f"[{unit_text(unit)}]" if unit else "", fontsize=8)
-    _plain_numbers(ax.yaxis)
+    plain_numbers(ax.yaxis)
     ax.tick_params(labelsize=8)
     ax.grid(alpha=0.3)
     if len(panel) > 1:
-        _legend_outside(ax)
+        legend_outside(ax)
 
 
-def _legend_outside(ax, **kwargs) -> None:
+def legend_outside(ax, **kwargs) -> None:
     """The legend right of the panel, where it covers no data."""
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, **kwargs)
 
@@ -382,7 +382,7 @@ def _component_figure(plt, title: str, time, data, panels: list[list[Quantity]])
     for ax, panel in zip(axes[:, 0], panels):
         _draw_panel(ax, time, data, panel)
     axes[-1, 0].set_xlabel("time [s]")
-    _plain_numbers(axes[-1, 0].xaxis)
+    plain_numbers(axes[-1, 0].xaxis)
     fig.suptitle(title, fontsize=11)
     return fig
 
@@ -392,7 +392,7 @@ def _windows_figure(plt, title: str, rows: list[dict]):
     t = np.array([r["t"] for r in rows], dtype=float)
     # the mean window after halving, to 12 digits: 0.001, not 0.0010000000000000002
     step = np.array([float(f"{r['step'] / max(r.get('windows', 1), 1):.12g}") for r in rows])
-    groups = sorted({g for r in rows for g in r.get("iterations", {})})
+    groups = iterated_groups(rows)
     scale, step_unit = (1e3, "ms") if step.max() < 0.1 else (1.0, "s")
     n = 2 + bool(groups)
     fig, axes = plt.subplots(n, 1, figsize=(9, 1.2 + 1.9 * n), sharex=True, layout="constrained")
@@ -408,35 +408,68 @@ def _windows_figure(plt, title: str, rows: list[dict]):
     if rejected:
         ax.plot(rejected, np.interp(rejected, t, step * scale), "rv", ms=4,
                 label="window with rejected steps")
-        _legend_outside(ax)
-    span = max(1, len(rows) // 50)  # windows in the running mean
-    mean_note = [f"bold: running mean over {span} windows"] if span > 1 else []
+        legend_outside(ax)
     if groups:
-        ax = axes[1]
-        for g in groups:
-            _window_series(ax, t, [r["iterations"].get(g, 0) for r in rows], span, g)
-        ax.set_ylim(bottom=0)
-        ax.yaxis.get_major_locator().set_params(integer=True)
-        notes = "; ".join(["nested groups: summed over the outer iterations"] + mean_note)
-        ax.set_title(f"Iterations per window ({notes})", loc="left", fontsize=9)
-        _legend_outside(ax, title="group", title_fontsize=7)
-    ax = axes[-1]
-    _window_series(ax, t, [1e3 * r.get("wall", np.nan) for r in rows], span)
-    ax.set_ylim(bottom=0)
-    ax.set_title("Wall time per window" + "".join(f" ({n})" for n in mean_note), loc="left",
-                 fontsize=9)
-    ax.set_ylabel("[ms]", fontsize=8)
+        draw_iterations(axes[1], rows)
+    draw_wall_times(axes[-1], rows)
     for ax in axes:
-        _plain_numbers(ax.yaxis)
+        plain_numbers(ax.yaxis)
         ax.tick_params(labelsize=8)
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("time [s]")
-    _plain_numbers(axes[-1].xaxis)
+    plain_numbers(axes[-1].xaxis)
     fig.suptitle(f"{title}: coupling windows", fontsize=11)
     return fig
 
 
-def _window_series(ax, t, values, span: int, label: str | None = None) -> None:
+def read_window_log(path: Path) -> list[dict]:
+    """The rows of a window log (RESULTS.log.jsonl, one JSON object per top-level window);
+    none when the file is missing."""
+    path = Path(path)
+    if not path.is_file():
+        return []
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+
+def iterated_groups(rows: list[dict]) -> list[str]:
+    """The groups that iterate in any window of the log, sorted by name."""
+    return sorted({g for r in rows for g in r.get("iterations", {})})
+
+
+def _mean_span(rows: list[dict]) -> int:
+    """Windows in the running mean drawn over per-window values: about 50 means a run."""
+    return max(1, len(rows) // 50)
+
+
+def _mean_note(span: int) -> list[str]:
+    return [f"bold: running mean over {span} windows"] if span > 1 else []
+
+
+def draw_iterations(ax, rows: list[dict]) -> None:
+    """Iterations per window of every iterated group of the log, one line each."""
+    t = np.array([r["t"] for r in rows], dtype=float)
+    span = _mean_span(rows)
+    for g in iterated_groups(rows):
+        window_series(ax, t, [r["iterations"].get(g, 0) for r in rows], span, g)
+    ax.set_ylim(bottom=0)
+    ax.yaxis.get_major_locator().set_params(integer=True)
+    notes = "; ".join(["nested groups: summed over the outer iterations"] + _mean_note(span))
+    ax.set_title(f"Iterations per window ({notes})", loc="left", fontsize=9)
+    legend_outside(ax, title="group", title_fontsize=7)
+
+
+def draw_wall_times(ax, rows: list[dict]) -> None:
+    """The engine's wall time per window, in ms."""
+    t = np.array([r["t"] for r in rows], dtype=float)
+    span = _mean_span(rows)
+    window_series(ax, t, [1e3 * r.get("wall", np.nan) for r in rows], span)
+    ax.set_ylim(bottom=0)
+    ax.set_title("Wall time per window" + "".join(f" ({n})" for n in _mean_note(span)),
+                 loc="left", fontsize=9)
+    ax.set_ylabel("[ms]", fontsize=8)
+
+
+def window_series(ax, t, values, span: int, label: str | None = None) -> None:
     """Per-window values as faint steps, with their running mean over ``span`` windows on
     top (thousands of windows of 3, 4, 3, 4 iterations otherwise read as a solid bar)."""
     values = np.asarray(values, dtype=float)
@@ -490,12 +523,10 @@ def plot_results(csv_path: Path, out_dir: Path | None = None, variables=None,
                                     panels[k * size:(k + 1) * size])
             suffix = "" if k == 0 else f"_{k + 1}"
             files.append(_save(plt, fig, out_dir / f"{csv_path.stem}_{instance}{suffix}.png"))
-    log = csv_path.with_suffix(".log.jsonl")
-    if log.is_file():
-        rows = [json.loads(line) for line in log.read_text().splitlines() if line.strip()]
-        if rows:
-            fig = _windows_figure(plt, info.title, rows)
-            files.append(_save(plt, fig, out_dir / f"{csv_path.stem}_windows.png"))
+    rows = read_window_log(csv_path.with_suffix(".log.jsonl"))
+    if rows:
+        fig = _windows_figure(plt, info.title, rows)
+        files.append(_save(plt, fig, out_dir / f"{csv_path.stem}_windows.png"))
     return files
 
 
