@@ -209,6 +209,8 @@ def build_parser() -> argparse.ArgumentParser:
     flutter.register(sub)
     from . import trim_scenario
     trim_scenario.register(sub)
+    from . import summary
+    summary.register(sub)
     n = sub.add_parser("nesc", help="fly NASA NESC 6-DOF check cases 1 and 2 through the 6-DOF "
                                     "FMU, plot ours against the NASA tools and give a verdict: "
                                     "a PASS/FAIL table of each quantity against its tolerance "

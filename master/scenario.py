@@ -40,6 +40,8 @@ interpolation = "linear"           # or "hold"
 
 [output]
 variables = ["mass1.x", "mass2.x"] # default: every Real output
+summary = true                     # hsv run writes the one-page summary (master.summary):
+                                   # RESULTS.summary.png and .summary.html; default false
 
 [[expect]]                         # what the run must show (master.expectations)
 variable = "mass1.x"
@@ -82,12 +84,14 @@ class Scenario:
     expectations: list = field(default_factory=list)   # master.expectations.Expectation
     trim: dict | None = None          # the [trim] table (master.trim_spec reads it)
     initial_from: str | None = None   # the trim fragment it starts from (master.trim_fragment)
+    summary: bool = False             # [output] summary: hsv run writes the one-page summary
 
 
 _TOP = {"system", "fmu_dirs", "results", "experiment", "plan", "initial", "inputs", "output",
         "description", "expect",
         "linearize", "flutter",  # the analyses' tables, read by master.linearize / .flutter
         "initial_from", "trim"}  # the trim fragment a run starts from; the [trim] spec
+_OUTPUT = {"variables", "summary"}  # the keys of [output]
 
 
 def _results(path: Path, given: str | None) -> Path:
@@ -129,8 +133,11 @@ def load_scenario(path, fmu_dirs=(), fragment: bool = True) -> Scenario:
         raise ScenarioError(f"{path}: the key 'system' (the .ssd or .ssp to run) is missing")
     here = path.parent
     out = data.get("output", {})
-    if set(out) - {"variables"}:
-        raise ScenarioError(f"{path}: [output] knows only 'variables'")
+    if set(out) - _OUTPUT:
+        raise ScenarioError(f"{path}: [output] unknown keys {sorted(set(out) - _OUTPUT)}; known: "
+                            f"{sorted(_OUTPUT)}")
+    if not isinstance(out.get("summary", False), bool):
+        raise ScenarioError(f"{path}: [output] summary = {out['summary']!r}: give true or false")
     initial, inputs = dict(data.get("initial", {})), dict(data.get("inputs", {}))
     if fragment:
         try:
@@ -150,6 +157,7 @@ def load_scenario(path, fmu_dirs=(), fragment: bool = True) -> Scenario:
         expectations=_expectations(path, data.get("expect", [])),
         trim=data.get("trim"),
         initial_from=data.get("initial_from"),
+        summary=out.get("summary", False),
     )
 
 
@@ -271,4 +279,8 @@ def run_scenario(path, results: Path | None = None, progress: bool = True,
         if resume is not None:
             sim.load_checkpoint(Path(resume))
         summary = sim.run(append=resume is not None, interrupt=guard)
-    return check_expectations(sc, summary)
+    summary = check_expectations(sc, summary)
+    if sc.summary and summary.get("results") is not None:
+        from .summary import write_summary
+        summary["page"] = str(write_summary(Path(summary["results"]), scenario=sc.path))
+    return summary
