@@ -1,4 +1,6 @@
-"""Trim fragments: the initial values ``hsv trim`` found, in a TOML file a scenario starts from.
+"""Start fragments: the initial values (and input schedules) a scenario starts from, in a TOML
+file: ``hsv trim`` writes the trim it found; ``hsv trajectory --scenario-fragment`` the start of
+the optimised terminal phase with its angle-of-attack schedule.
 
 ```toml
 # written by hsv trim; regenerate: hsv trim SCENARIO --out FRAGMENT
@@ -15,6 +17,11 @@ A scenario names its fragment with ``initial_from = "trim/NAME.trim.toml"`` (rel
 scenario); the fragment's ``[initial]`` overrides the scenario's. An input schedule with
 ``offset_from_trim = true`` gives increments on the input's value in the fragment (a doublet
 around the trim deflection); without it a schedule's values are absolute, as before.
+
+A fragment may also carry input schedules (``[inputs."comp.var"]``, the scenario's form): the
+scenario runs them unless it gives its own schedule of the same input. Its record table is
+``[trim]`` (written by ``hsv trim``) or ``[trajectory]`` (by ``hsv trajectory``): what made the
+fragment, for the reader; the loader does not interpret it.
 """
 from __future__ import annotations
 
@@ -23,6 +30,8 @@ import tomllib
 from pathlib import Path
 
 OFFSET_KEY = "offset_from_trim"
+#: the record tables a fragment may carry (one of them), by the command that writes it
+RECORD_TABLES = ("trim", "trajectory")
 
 
 class FragmentError(ValueError):
@@ -47,16 +56,24 @@ def _value(v) -> str:
     raise TypeError(f"cannot write {v!r} to TOML")
 
 
-def write_fragment(path: Path, initial: dict[str, float], record: dict, header: str) -> Path:
-    """Write ``initial`` (``comp.var`` -> value) and the trim ``record`` (scalars and inline
-    tables, and ``attempts``, a list of tables) to ``path``, under the comment ``header``."""
+def write_fragment(path: Path, initial: dict[str, float], record: dict, header: str,
+                   inputs: dict[str, dict] | None = None, record_table: str = "trim") -> Path:
+    """Write ``initial`` (``comp.var`` -> value), the input schedules ``inputs`` (``comp.var``
+    -> table of times, values, interpolation) and the ``record`` (scalars and inline tables,
+    and ``attempts``, a list of tables) as ``[record_table]`` to ``path``, under the comment
+    ``header``."""
+    if record_table not in RECORD_TABLES:
+        raise ValueError(f"record table {record_table!r}: one of {RECORD_TABLES}")
     lines = [f"# {line}".rstrip() for line in header.splitlines()]
-    lines += ["", "[initial]"] + [f"{_value(k)} = {_value(float(v))}" for k, v in initial.items()]
-    lines += ["", "[trim]"]
+    lines += ["", "[initial]"] + [f"{_value(k)} = {_value(v if type(v) is int else float(v))}"
+                                  for k, v in initial.items()]  # ints: Integer parameters
+    for key, table in (inputs or {}).items():
+        lines += ["", f"[inputs.{_value(key)}]"] + [f"{k} = {_value(v)}" for k, v in table.items()]
+    lines += ["", f"[{record_table}]"]
     attempts = record.get("attempts", [])
     lines += [f"{k} = {_value(v)}" for k, v in record.items() if k != "attempts"]
     for a in attempts:
-        lines += ["", "[[trim.attempts]]"] + [f"{k} = {_value(v)}" for k, v in a.items()]
+        lines += ["", f"[[{record_table}.attempts]]"] + [f"{k} = {_value(v)}" for k, v in a.items()]
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
@@ -64,21 +81,27 @@ def write_fragment(path: Path, initial: dict[str, float], record: dict, header: 
 
 
 def read_fragment(path: Path, source: Path | str = "", given: str | None = None) -> dict:
-    """The fragment's tables (``initial``: ``comp.var`` -> number; ``trim``: the record);
-    ``source`` and ``given``: the scenario and its ``initial_from``, for messages."""
+    """The fragment's tables (``initial``: ``comp.var`` -> number; ``inputs``: schedules, when
+    it has them; ``trim`` or ``trajectory``: the record); ``source`` and ``given``: the scenario
+    and its ``initial_from``, for messages."""
     at = f"{source}: initial_from {given or str(path)!r}" if source else str(path)
     if not Path(path).is_file():
         make = f"hsv trim {source}" if source else "hsv trim SCENARIO --out FRAGMENT"
-        raise FragmentError(f"{at}: no such file ({path}); make it with '{make}'")
+        raise FragmentError(f"{at}: no such file ({path}); make it with '{make}' (a trim) or "
+                            "'hsv trajectory --scenario-fragment FRAGMENT' (a terminal phase)")
     try:
         data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
         raise FragmentError(f"{at}: not a trim fragment (TOML): {e}") from None
-    unknown = set(data) - {"initial", "trim"}
+    unknown = set(data) - {"initial", "inputs", *RECORD_TABLES}
     initial = data.get("initial")
     if unknown or not isinstance(initial, dict):
-        raise FragmentError(f"{at}: a trim fragment has an [initial] table (and a [trim] "
-                            f"record){f'; unknown tables {sorted(unknown)}' if unknown else ''}")
+        raise FragmentError(f"{at}: a fragment has an [initial] table (and [inputs] schedules, "
+                            f"a [trim] or [trajectory] record)"
+                            f"{f'; unknown tables {sorted(unknown)}' if unknown else ''}")
+    if not isinstance(data.get("inputs", {}), dict) or not all(
+            isinstance(t, dict) for t in data.get("inputs", {}).values()):
+        raise FragmentError(f"{at}: [inputs] holds one table per input (times, values)")
     bad = {k: v for k, v in initial.items()
            if isinstance(v, bool) or not isinstance(v, (int, float))}
     if bad:
@@ -90,14 +113,17 @@ def apply_fragment(source: Path, given: str | None, initial: dict, inputs: dict)
                                                                                         dict]:
     """The scenario's ``initial`` and ``inputs`` with its fragment (``given``: the scenario's
     ``initial_from``, relative to the scenario file ``source``; None: no fragment) applied: its
-    values over ``initial``, schedules with ``offset_from_trim = true`` offset by the fragment's
-    value of their input. Raises :class:`FragmentError` naming the files and keys."""
+    values over ``initial``, its schedules where the scenario has none of the same input,
+    schedules with ``offset_from_trim = true`` offset by the fragment's value of their input.
+    Raises :class:`FragmentError` naming the files and keys."""
     base: dict = {}
+    out_inputs: dict = {}
     if given is not None:
         if not isinstance(given, str):
             raise FragmentError(f"{source}: initial_from = {given!r}: give a file name")
-        base = read_fragment(Path(source).parent / given, source, given)["initial"]
-    out_inputs = {}
+        data = read_fragment(Path(source).parent / given, source, given)
+        base = data["initial"]
+        out_inputs = {k: t for k, t in data.get("inputs", {}).items() if k not in inputs}
     for key, table in inputs.items():
         if not isinstance(table, dict):
             out_inputs[key] = table  # the scenario's own check names it

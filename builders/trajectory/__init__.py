@@ -12,5 +12,8 @@ Modules, in the order the data flows:
   first-order optimality (KKT) measure;
 * :mod:`.family` -- the family of seed Figure 6.18, the representative case, the CSV of the
   trajectory, the TOML input schedule a scenario can follow, the figures, and the ``hsv
-  trajectory`` command.
+  trajectory`` command;
+* :mod:`.terminal_start` -- the optimised terminal phase as a scenario start: the 6-DOF body's
+  initial state, the autopilot's trim feed-forward and its alpha schedule in a start fragment
+  (``hsv trajectory --scenario-fragment``).
 """

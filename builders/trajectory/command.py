@@ -22,6 +22,11 @@ def register(subparsers) -> None:
     t.add_argument("--segments", type=int, default=30, help="collocation segments (default 30)")
     t.add_argument("--input-name", default="aero.alpha",
                    help="scenario variable the TOML schedule drives (default aero.alpha)")
+    t.add_argument("--scenario-fragment", default=None, metavar="OUT",
+                   help="also write the terminal phase's start as a scenario start fragment "
+                        "(the 6-DOF body's initial state, the autopilot's trim feed-forward and "
+                        "its autopilot.alpha_cmd schedule; one case only), e.g. models_xml/"
+                        "scenarios/terminal/ic3x_terminal.schedule.toml")
     t.add_argument("--no-plot", action="store_true", help="write no figures")
     t.set_defaults(func=run)
 
@@ -50,8 +55,11 @@ def run(args) -> int:
         raise ValueError(f"--alt {args.alt} km: must be in (0, 80] km")
     if args.segments < 4:
         raise ValueError(f"--segments {args.segments}: at least 4")
+    if args.family and args.scenario_fragment:
+        raise ValueError("--scenario-fragment: the start of one case; not with --family")
     out = Path(args.out)
-    vehicle = family.vehicle_from_fmu(_aero_fmu(args.fmu))
+    fmu = _aero_fmu(args.fmu)
+    vehicle = family.vehicle_from_fmu(fmu)
     plot = not args.no_plot
     if args.family:
         results = family.solve_family(vehicle, n_segments=args.segments, progress=print)
@@ -64,6 +72,9 @@ def run(args) -> int:
         stem = f"trajectory_M{args.mach:g}_h{args.alt:g}km"
         written = family.write_case(rep, out, stem, args.input_name, plot)
         failed = [] if rep.trajectory.success else [rep.row()]
+        if args.scenario_fragment and not failed:
+            from .terminal_start import write_start_fragment
+            written.append(write_start_fragment(rep, fmu, Path(args.scenario_fragment)))
     r = rep.row()
     seed = family.SEED_REPRESENTATIVE
     print(f"Mach {r['mach0']:g}, {r['alt0_m'] / 1e3:.1f} km: t_f = {r['time_s']:.2f} s, range "

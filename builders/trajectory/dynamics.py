@@ -26,10 +26,13 @@ import numpy as np
 from hsv_cosim.fmus.physics.atmosphere import us1976
 from hsv_cosim.fmus.physics.earth import ROUND
 
+from ..ic3x_flight import MASS_PROPERTIES
+
 R_EARTH = ROUND.a
 GM = ROUND.GM
-#: seed Table 5.3, "Reserve Fuel Only": the terminal phase follows the cruise that burnt the rest
-MASS_TERMINAL = 307.0
+#: seed Table 5.3, "Reserve Fuel Only": the terminal phase follows the cruise that burnt the
+#: rest; the one definition of the terminal-phase mass is builders/ic3x_flight.py
+MASS_TERMINAL = MASS_PROPERTIES["reserve_fuel"][0]
 STATE_NAMES = ("h", "x", "v", "gamma")
 
 

@@ -84,14 +84,19 @@ def sampled(tr: ocp.Trajectory, step: float = CSV_STEP) -> dict:
             "speed": y[2], "gamma": y[3], "alpha": tr.alpha_at(t)}
 
 
+def schedule_samples(tr: ocp.Trajectory) -> tuple[np.ndarray, np.ndarray]:
+    """The optimised angle of attack [rad] at the collocation's nodes and midpoints (times
+    [s], values), to be interpolated linearly (the control is quadratic on each segment;
+    linear interpolation of these samples differs from it by less than 0.01 deg on 20
+    segments, the tests' mesh)."""
+    t = np.linspace(0.0, tr.tf, 2 * tr.alpha_mid.size + 1)
+    return t, tr.alpha_at(t)
+
+
 def schedule_toml(tr: ocp.Trajectory, input_name: str = "aero.alpha") -> str:
-    """The optimised angle of attack as a scenario input schedule (TOML fragment): the
-    collocation's control at its nodes and midpoints, linear in between (the control is
-    quadratic on each segment; linear interpolation of these samples differs from it by less
-    than 0.01 deg on 20 segments, the tests' mesh)."""
-    n = tr.alpha_mid.size
-    t = np.linspace(0.0, tr.tf, 2 * n + 1)
-    u = tr.alpha_at(t)
+    """The optimised angle of attack as a scenario input schedule (TOML fragment) of
+    :func:`schedule_samples`, linear in between."""
+    t, u = schedule_samples(tr)
     p = tr.problem
     fmt = lambda xs, d: ", ".join(f"{x:.{d}f}" for x in xs)  # noqa: E731
     return (f"# IC3X terminal trajectory of maximum final kinetic energy (hsv trajectory): from "

@@ -64,9 +64,10 @@ class PolarTable:
 
 
 class _FmuAero:
-    """One instance of an aero FMU over fmpy, initialised, for set-inputs/get-outputs calls."""
+    """One instance of an aero FMU over fmpy, initialised (with ``parameters``, name -> value,
+    set before), for set-inputs/get-outputs calls."""
 
-    def __init__(self, fmu: Path):
+    def __init__(self, fmu: Path, parameters: dict | None = None):
         from fmpy import extract, read_model_description
         from fmpy.fmi2 import FMU2Slave
         self.md = read_model_description(str(fmu), validate=False)
@@ -77,6 +78,9 @@ class _FmuAero:
                              instanceName="polars")
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
+        if parameters:
+            self.fmu.setReal([self.vr[k] for k in parameters],
+                             [float(v) for v in parameters.values()])
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
 

@@ -1,0 +1,126 @@
+"""The optimised terminal phase as a scenario start: the 6-DOF body's initial state at the start
+of the terminal phase and the autopilot's angle-of-attack schedule, in a start fragment
+(:mod:`hsv_cosim.master.trim_fragment`) that a scenario names with ``initial_from``.
+
+Written by ``hsv trajectory --scenario-fragment OUT`` (committed as
+``models_xml/scenarios/terminal/ic3x_terminal.schedule.toml``). What it holds:
+
+* ``[initial]``: the body on the optimiser's spherical, non-rotating Earth (``earth_model`` 1,
+  the same radius and GM as :mod:`.dynamics`) at the initial altitude, speed and flight-path
+  angle, pitched to the optimiser's initial angle of attack (``euler0[2]`` = gamma + alpha,
+  ``v_b0`` = V (cos alpha, 0, sin alpha)), pitching at the optimal path's initial inertial
+  rate (``omega_b0[2]`` = gamma' + alpha' - V cos(gamma) / r: the local horizontal turns
+  nose-down at V cos(gamma) / r as the vehicle moves over the sphere); and the autopilot's
+  feed-forward ``delta_trim``: the symmetric pitch deflection that zeroes the aero FMU's
+  pitching moment about the terminal-phase CG at that start (the point mass assumes moment
+  balance), found through FMI;
+* ``[inputs."autopilot.alpha_cmd"]``: the optimised alpha(t) at the collocation's nodes and
+  midpoints, linear in between (:func:`.family.schedule_samples`);
+* ``[trajectory]``: what the optimiser found (final time, range, Mach; the NLP's optimality)
+  and assumed (mass, CG, drag factor), for the reader and the tests.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from scipy.optimize import brentq
+
+from hsv_cosim.fmus.physics.atmosphere import us1976
+from hsv_cosim.fmus.physics.autopilot import MIX_PITCH
+from hsv_cosim.master.trim_fragment import write_fragment
+
+from ..ic3x_flight import MASS_PROPERTIES
+from .dynamics import R_EARTH, rhs
+from .family import CaseResult, schedule_samples
+from .polars import _FmuAero
+
+#: the schedule's input and the fragment's place in the shipped scenarios
+ALPHA_INPUT = "autopilot.alpha_cmd"
+FRAGMENT = Path("models_xml/scenarios/terminal/ic3x_terminal.schedule.toml")
+#: the 6-DOF body's earth_model for the optimiser's sphere: 1, round non-rotating
+ROUND_EARTH = 1
+#: terminal-phase CG, m aft of the nose (seed Table 5.3, reserve fuel): the moment reference
+X_CG_TERMINAL = MASS_PROPERTIES["reserve_fuel"][1]
+_RATE_STEP = 1e-3  # s, the one-sided difference of alpha' at t = 0
+
+
+def body_start(res: CaseResult) -> dict:
+    """The SixDofBody's initial values (``body.*``) at the start of the optimised trajectory."""
+    tr = res.trajectory
+    h, _, v, gamma = tr.states[:, 0]
+    alpha = float(tr.alpha_at(0.0))
+    gamma_dot = float(rhs(tr.states[:, 0], alpha, tr.vehicle)[3])
+    alpha_dot = (float(tr.alpha_at(_RATE_STEP)) - alpha) / _RATE_STEP
+    q0 = gamma_dot + alpha_dot - v * math.cos(gamma) / (R_EARTH + h)
+    return {"body.earth_model": ROUND_EARTH, "body.lat0": 0.0, "body.lon0": 0.0,
+            "body.alt0": float(h), "body.euler0[1]": 0.0, "body.euler0[2]": float(gamma + alpha),
+            "body.euler0[3]": 0.0, "body.v_b0[1]": float(v * math.cos(alpha)),
+            "body.v_b0[2]": 0.0, "body.v_b0[3]": float(v * math.sin(alpha)),
+            "body.omega_b0[1]": 0.0, "body.omega_b0[2]": float(q0), "body.omega_b0[3]": 0.0}
+
+
+def pitch_trim(fmu: Path, alt: float, speed: float, alpha: float, q: float,
+               x_cg: float = X_CG_TERMINAL, bracket=(-0.2, 0.2)) -> float:
+    """The pitch deflection d (fins ``MIX_PITCH * d``) at which the aero FMU's pitching moment
+    about the CG ``x_cg`` [m aft of the nose] vanishes at altitude ``alt``, ``speed``, angle of
+    attack ``alpha`` and pitch rate ``q`` (Brent's method on M_y through FMI)."""
+    atm = us1976(alt)
+    flight = {"Mach": speed / float(atm.a), "p_inf": float(atm.p), "T_inf": float(atm.T),
+              "rho_inf": float(atm.rho),
+              "alpha": alpha, "omega_b[2]": q}
+    aero = _FmuAero(Path(fmu), {"x_ref[1]": -x_cg, "x_ref[2]": 0.0, "x_ref[3]": 0.0})
+    try:
+        def moment(d):
+            fins = {f"delta[{k + 1}]": m * d for k, m in enumerate(MIX_PITCH)}
+            return aero({**flight, **fins}, ["M[2]"])[0]
+        return float(brentq(moment, *bracket, xtol=1e-12))
+    finally:
+        aero.close()
+
+
+def fragment_tables(res: CaseResult, fmu: Path) -> tuple[dict, dict, dict]:
+    """(``[initial]``, ``[inputs]``, ``[trajectory]``) of the start fragment of ``res``."""
+    tr = res.trajectory
+    initial = body_start(res)
+    initial["autopilot.delta_trim"] = pitch_trim(
+        fmu, initial["body.alt0"], float(tr.states[2, 0]), float(tr.alpha_at(0.0)),
+        initial["body.omega_b0[2]"])
+    t, u = schedule_samples(tr)
+    inputs = {ALPHA_INPUT: {"times": [round(float(x), 4) for x in t],
+                            "values": [round(float(x), 6) for x in u],
+                            "interpolation": "linear"}}
+    r = res.row()
+    record = {"command": f"hsv trajectory --mach {tr.problem.mach0:g} --alt "
+                         f"{tr.problem.h0 / 1e3:g} --segments {tr.problem.n_segments} "
+                         "--scenario-fragment OUT",
+              "mach0": tr.problem.mach0, "alt0_m": tr.problem.h0,
+              "gamma0_deg": math.degrees(tr.problem.gamma0),
+              "alpha0_deg": math.degrees(float(tr.alpha_at(0.0))),
+              **{k: float(r[k]) for k in ("time_s", "range_m", "final_mach", "final_speed_m_s",
+                                          "final_gamma_deg")},
+              "mass_kg": float(tr.vehicle.mass), "x_cg_m": X_CG_TERMINAL,
+              "drag_factor": float(getattr(tr.vehicle.aero, "drag_factor", 1.0)),
+              "segments": tr.problem.n_segments, "stationarity": float(r["stationarity"]),
+              "violation": float(r["violation"])}
+    # 9 significant digits: the file does not churn with the NLP's last bits
+    return ({k: v if type(v) is int else _digits(v) for k, v in initial.items()}, inputs,
+            {k: _digits(v) if isinstance(v, float) else v for k, v in record.items()})
+
+
+def _digits(x, n: int = 9) -> float:
+    return float(f"{float(x):.{n}g}")
+
+
+def write_start_fragment(res: CaseResult, fmu: Path, path: Path) -> Path:
+    """Write the start fragment of ``res`` (aero FMU ``fmu`` for the pitch trim) to ``path``."""
+    initial, inputs, record = fragment_tables(res, fmu)
+    tr = res.trajectory
+    header = (f"The IC3X terminal phase as a scenario start (builders/trajectory/terminal_start.py)"
+              f":\nthe optimised trajectory of maximum final kinetic energy from Mach "
+              f"{tr.problem.mach0:g} at {tr.problem.h0:g} m, level, to the\nground in "
+              f"{tr.tf:.2f} s, range {tr.states[1, -1]:.0f} m, final Mach {tr.mach[-1]:.3f}; "
+              f"the body's start, the autopilot's\nfeed-forward and the alpha schedule [rad]. "
+              f"Regenerate: {record['command']}")
+    return write_fragment(path, initial, record, header, inputs, record_table="trajectory")
+
