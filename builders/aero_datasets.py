@@ -7,7 +7,8 @@ Components (DESIGN section 5, issue 4): the IC3X body, one IC3X fin (the others 
 rolled about the body axis by the ``mount_roll`` parameter), the IC3X whole vehicle; the cruiser
 body, one elevon and one rudder (the right-hand ones are the same FMUs with ``mirror_y``), and the
 cruiser whole vehicle. The cruiser's inlet capture face and nozzle exit close its mesh but carry
-propulsion, not aerodynamic, loads: they are left out of the aero datasets, and so are the IC3X
+propulsion, not aerodynamic, loads, as does the expansion ramp behind the nozzle (wetted by the
+exhaust): they are left out of the aero datasets, and so are the IC3X
 fins' root faces that lie on the body (:func:`buried_root_faces`).
 
 Elastic shapes: the bodies carry their free-free beam modes; the IC3X fin, the cruiser elevon and
@@ -33,7 +34,9 @@ from .geometry import cruiser, ic3x
 from .geometry.mesh import PanelMesh
 
 DEFLECTION_LIMIT = np.radians(30.0)  # chosen: +-30 deg for every all-movable surface
-PROPULSION_FACES = ("inlet", "nozzle_exit")
+#: the cruiser's faces the propulsion FMU owns: the flow-through closures and the expansion ramp,
+#: wetted by the exhaust (its pressure: fmus/physics/scramjet.py expansion_ramp_load)
+PROPULSION_FACES = ("inlet", "nozzle_exit", "nozzle_ramp")
 
 
 @dataclass(frozen=True)

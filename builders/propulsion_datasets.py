@@ -10,7 +10,11 @@ comes from. The fuel is hydrogen in both (:data:`hsv_cosim.fmus.physics.scramjet
   of the cruiser's outer mold line, :mod:`.geometry.cruiser` (Bolender-Doman double-ramp inlet
   6.2 deg and 10.2 deg, cowl lip 0.6 m below the second ramp across the 6 m width, the exhaust
   expanding on the aftbody ramp to the trailing edge), thrust along the engine axis (parallel
-  to the cowl: body x) through the middle of the internal nozzle's exit face.
+  to the cowl: body x) through the middle of the internal nozzle's exit face. The expansion
+  ramp is the nozzle's aftbody wall (seed 5.1: the exhaust "presses against the expansion ramp
+  and provides lift for the aft body"): the engine carries its geometry (``ramp_*``, from the
+  nozzle exit face to the trailing edge) and the FMU adds the exhaust's pressure on it; the
+  aero datasets leave the ramp out (builders/aero_datasets.py ``PROPULSION_FACES``).
 * **IC3X** (seed 5.2, 6.2.2.2): "a scramjet propulsion system is assumed to maintain the cruise
   conditions, no flow path geometry is defined". The engine here is the cruiser's design
   (combustor entry near Mach 2.9, about 650-700 K) on one 10 deg compression ramp, sized so
@@ -80,10 +84,25 @@ def _cruiser_thrust_point() -> tuple:
     """The middle of the cruiser's nozzle exit face from the centre of gravity estimated by
     :mod:`.geometry.cruiser` (its moment reference), body axes (x forward, z down)."""
     P = cruiser.profile()
-    x_cg = P["x_cg"]
-    z_cg_up = 0.5 * (float(cruiser._z_low_main(x_cg, P)) + cruiser._z_up(x_cg, P))
-    z_exit_up = 0.5 * (P["z_c"] + P["z_n"])
-    return (-(P["x_e"] - x_cg), 0.0, -(z_exit_up - z_cg_up))
+    return _cruiser_from_cg(P["x_e"], 0.5 * (P["z_c"] + P["z_n"]))
+
+
+def _cruiser_from_cg(x_nose: float, z_up: float) -> tuple:
+    """A point of the side profile (x_nose aft, z_up) in body axes from the centre of gravity
+    that :mod:`.geometry.cruiser` estimates (its moment reference)."""
+    cg = cruiser.centre_of_gravity()
+    return (-x_nose - cg[0], 0.0, -z_up - cg[2])
+
+
+def _cruiser_ramp() -> dict:
+    """The cruiser's expansion ramp: from the bottom of the nozzle exit face to the trailing
+    edge, the body width; its flow area at the start over the combustor's, (z_n - z_cowl) /
+    (A_d h_inlet) = 0.9 / 0.3 = 3."""
+    P = cruiser.profile()
+    h3 = _CRUISER_A_D * cruiser.CHOICES["inlet_height"][0]
+    return {"ramp_start": _cruiser_from_cg(P["x_e"], P["z_n"]),
+            "ramp_end": _cruiser_from_cg(P["L"], P["z_t"]),
+            "ramp_width": P["width"], "ramp_area_ratio": (P["z_n"] - P["z_c"]) / h3}
 
 
 def _thrust_points() -> dict:
@@ -104,6 +123,8 @@ def engine(vehicle: str) -> dict:
         raise KeyError(f"no engine for {vehicle!r}; known: {sorted(CHOICES)}")
     values = {k: v for k, (v, _) in {**COMMON, **CHOICES[vehicle]}.items()}
     values["r_thrust"] = _thrust_points()[vehicle][0]
+    if vehicle == "cruiser":
+        values.update(_cruiser_ramp())
     values = {k: (tuple(float(x) for x in v) if isinstance(v, tuple) else float(v))
               for k, v in values.items()}
     values["description"] = (f"the {'AFRL ISR cruiser' if vehicle == 'cruiser' else 'IC3X'} "

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserBody" guid="{60dd2e82-0031-d435-9a6f-2ec21241e123}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+bd1643f895d6" description="Aerodynamic loads of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserBody" guid="{1e079070-bac7-d5a9-5ae2-ab2b5f35642d}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+bd1643f895d6" description="Aerodynamic loads of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroCruiserBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+bd1643f895d6" codeHash="bd1643f895d685cab4283c09fd7963f8b3f7837bf112f464c92b5fc9429367e3" bundle="hsvlib_bd1643f895d6" pythonfmu="0.7.0" dataRecipe="aea155a51e6cb5bf9904dd1b7104d4584fa9787045ee1f5ef3def6ac01d0e992"/>
+      <Build id="0.1.0+bd1643f895d6" codeHash="bd1643f895d685cab4283c09fd7963f8b3f7837bf112f464c92b5fc9429367e3" bundle="hsvlib_bd1643f895d6" pythonfmu="0.7.0" dataRecipe="fd189e858b5dd9decbc21c7c692b517672f2526759ef0e743767c77d4ad5b468"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -445,1384 +445,1144 @@
     <ScalarVariable name="p_e[84]" valueReference="129" description="Edge pressure at heating station aft_up_x5_e3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[85]" valueReference="130" description="Edge pressure at heating station aft_ramp_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[85]" valueReference="130" description="Edge pressure at heating station cowl_x0_e0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[86]" valueReference="131" description="Edge pressure at heating station aft_ramp_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[86]" valueReference="131" description="Edge pressure at heating station cowl_x0_e1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[87]" valueReference="132" description="Edge pressure at heating station aft_ramp_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[87]" valueReference="132" description="Edge pressure at heating station cowl_x0_e2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[88]" valueReference="133" description="Edge pressure at heating station aft_ramp_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[88]" valueReference="133" description="Edge pressure at heating station cowl_x0_e3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[89]" valueReference="134" description="Edge pressure at heating station aft_ramp_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[89]" valueReference="134" description="Edge pressure at heating station cowl_x1_e0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[90]" valueReference="135" description="Edge pressure at heating station aft_ramp_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[90]" valueReference="135" description="Edge pressure at heating station cowl_x1_e1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[91]" valueReference="136" description="Edge pressure at heating station aft_ramp_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[91]" valueReference="136" description="Edge pressure at heating station cowl_x1_e2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[92]" valueReference="137" description="Edge pressure at heating station aft_ramp_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[92]" valueReference="137" description="Edge pressure at heating station cowl_x1_e3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[93]" valueReference="138" description="Edge pressure at heating station aft_ramp_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[93]" valueReference="138" description="Edge pressure at heating station cowl_x2_e0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[94]" valueReference="139" description="Edge pressure at heating station aft_ramp_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[94]" valueReference="139" description="Edge pressure at heating station cowl_x2_e1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[95]" valueReference="140" description="Edge pressure at heating station aft_ramp_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[95]" valueReference="140" description="Edge pressure at heating station cowl_x2_e2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[96]" valueReference="141" description="Edge pressure at heating station aft_ramp_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[96]" valueReference="141" description="Edge pressure at heating station cowl_x2_e3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[97]" valueReference="142" description="Edge pressure at heating station aft_ramp_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[97]" valueReference="142" description="Edge pressure at heating station side_r_x0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[98]" valueReference="143" description="Edge pressure at heating station aft_ramp_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[98]" valueReference="143" description="Edge pressure at heating station side_r_x1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[99]" valueReference="144" description="Edge pressure at heating station aft_ramp_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[99]" valueReference="144" description="Edge pressure at heating station side_r_x2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[100]" valueReference="145" description="Edge pressure at heating station aft_ramp_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[100]" valueReference="145" description="Edge pressure at heating station side_r_x3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[101]" valueReference="146" description="Edge pressure at heating station aft_ramp_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[101]" valueReference="146" description="Edge pressure at heating station side_r_x4" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[102]" valueReference="147" description="Edge pressure at heating station aft_ramp_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[102]" valueReference="147" description="Edge pressure at heating station side_r_x5" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[103]" valueReference="148" description="Edge pressure at heating station aft_ramp_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[103]" valueReference="148" description="Edge pressure at heating station side_r_x6" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[104]" valueReference="149" description="Edge pressure at heating station aft_ramp_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[104]" valueReference="149" description="Edge pressure at heating station side_r_x7" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[105]" valueReference="150" description="Edge pressure at heating station cowl_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[105]" valueReference="150" description="Edge pressure at heating station engine_side_r_x0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[106]" valueReference="151" description="Edge pressure at heating station cowl_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[106]" valueReference="151" description="Edge pressure at heating station engine_side_r_x1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[107]" valueReference="152" description="Edge pressure at heating station cowl_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[107]" valueReference="152" description="Edge pressure at heating station side_l_x0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[108]" valueReference="153" description="Edge pressure at heating station cowl_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[108]" valueReference="153" description="Edge pressure at heating station side_l_x1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[109]" valueReference="154" description="Edge pressure at heating station cowl_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[109]" valueReference="154" description="Edge pressure at heating station side_l_x2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[110]" valueReference="155" description="Edge pressure at heating station cowl_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[110]" valueReference="155" description="Edge pressure at heating station side_l_x3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[111]" valueReference="156" description="Edge pressure at heating station cowl_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[111]" valueReference="156" description="Edge pressure at heating station side_l_x4" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[112]" valueReference="157" description="Edge pressure at heating station cowl_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[112]" valueReference="157" description="Edge pressure at heating station side_l_x5" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[113]" valueReference="158" description="Edge pressure at heating station cowl_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[113]" valueReference="158" description="Edge pressure at heating station side_l_x6" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[114]" valueReference="159" description="Edge pressure at heating station cowl_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[114]" valueReference="159" description="Edge pressure at heating station side_l_x7" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[115]" valueReference="160" description="Edge pressure at heating station cowl_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[115]" valueReference="160" description="Edge pressure at heating station engine_side_l_x0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[116]" valueReference="161" description="Edge pressure at heating station cowl_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[116]" valueReference="161" description="Edge pressure at heating station engine_side_l_x1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[117]" valueReference="162" description="Edge pressure at heating station side_r_x0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[118]" valueReference="163" description="Edge pressure at heating station side_r_x1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[119]" valueReference="164" description="Edge pressure at heating station side_r_x2" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[120]" valueReference="165" description="Edge pressure at heating station side_r_x3" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[121]" valueReference="166" description="Edge pressure at heating station side_r_x4" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[122]" valueReference="167" description="Edge pressure at heating station side_r_x5" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[123]" valueReference="168" description="Edge pressure at heating station side_r_x6" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[124]" valueReference="169" description="Edge pressure at heating station side_r_x7" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[125]" valueReference="170" description="Edge pressure at heating station engine_side_r_x0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[126]" valueReference="171" description="Edge pressure at heating station engine_side_r_x1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[127]" valueReference="172" description="Edge pressure at heating station side_l_x0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[128]" valueReference="173" description="Edge pressure at heating station side_l_x1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[129]" valueReference="174" description="Edge pressure at heating station side_l_x2" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[130]" valueReference="175" description="Edge pressure at heating station side_l_x3" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[131]" valueReference="176" description="Edge pressure at heating station side_l_x4" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[132]" valueReference="177" description="Edge pressure at heating station side_l_x5" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[133]" valueReference="178" description="Edge pressure at heating station side_l_x6" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[134]" valueReference="179" description="Edge pressure at heating station side_l_x7" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[135]" valueReference="180" description="Edge pressure at heating station engine_side_l_x0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[136]" valueReference="181" description="Edge pressure at heating station engine_side_l_x1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[1]" valueReference="182" description="Edge temperature at heating station nose_le_e0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[2]" valueReference="183" description="Edge temperature at heating station nose_le_e1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[3]" valueReference="184" description="Edge temperature at heating station nose_le_e2" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[4]" valueReference="185" description="Edge temperature at heating station nose_le_e3" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[5]" valueReference="186" description="Edge temperature at heating station fore_up_x0_e0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[6]" valueReference="187" description="Edge temperature at heating station fore_up_x0_e1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[7]" valueReference="188" description="Edge temperature at heating station fore_up_x0_e2" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[8]" valueReference="189" description="Edge temperature at heating station fore_up_x0_e3" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[9]" valueReference="190" description="Edge temperature at heating station fore_up_x1_e0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[10]" valueReference="191" description="Edge temperature at heating station fore_up_x1_e1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[11]" valueReference="192" description="Edge temperature at heating station fore_up_x1_e2" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[12]" valueReference="193" description="Edge temperature at heating station fore_up_x1_e3" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[13]" valueReference="194" description="Edge temperature at heating station fore_up_x2_e0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[14]" valueReference="195" description="Edge temperature at heating station fore_up_x2_e1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[15]" valueReference="196" description="Edge temperature at heating station fore_up_x2_e2" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[16]" valueReference="197" description="Edge temperature at heating station fore_up_x2_e3" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[17]" valueReference="198" description="Edge temperature at heating station fore_up_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[1]" valueReference="162" description="Edge temperature at heating station nose_le_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[18]" valueReference="199" description="Edge temperature at heating station fore_up_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[2]" valueReference="163" description="Edge temperature at heating station nose_le_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[19]" valueReference="200" description="Edge temperature at heating station fore_up_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[3]" valueReference="164" description="Edge temperature at heating station nose_le_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[20]" valueReference="201" description="Edge temperature at heating station fore_up_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[4]" valueReference="165" description="Edge temperature at heating station nose_le_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[21]" valueReference="202" description="Edge temperature at heating station fore_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[5]" valueReference="166" description="Edge temperature at heating station fore_up_x0_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[22]" valueReference="203" description="Edge temperature at heating station fore_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[6]" valueReference="167" description="Edge temperature at heating station fore_up_x0_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[23]" valueReference="204" description="Edge temperature at heating station fore_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[7]" valueReference="168" description="Edge temperature at heating station fore_up_x0_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[24]" valueReference="205" description="Edge temperature at heating station fore_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[8]" valueReference="169" description="Edge temperature at heating station fore_up_x0_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[25]" valueReference="206" description="Edge temperature at heating station fore_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[9]" valueReference="170" description="Edge temperature at heating station fore_up_x1_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[26]" valueReference="207" description="Edge temperature at heating station fore_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[10]" valueReference="171" description="Edge temperature at heating station fore_up_x1_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[27]" valueReference="208" description="Edge temperature at heating station fore_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[11]" valueReference="172" description="Edge temperature at heating station fore_up_x1_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[28]" valueReference="209" description="Edge temperature at heating station fore_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[12]" valueReference="173" description="Edge temperature at heating station fore_up_x1_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[29]" valueReference="210" description="Edge temperature at heating station fore_up_x6_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[13]" valueReference="174" description="Edge temperature at heating station fore_up_x2_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[30]" valueReference="211" description="Edge temperature at heating station fore_up_x6_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[14]" valueReference="175" description="Edge temperature at heating station fore_up_x2_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[31]" valueReference="212" description="Edge temperature at heating station fore_up_x6_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[15]" valueReference="176" description="Edge temperature at heating station fore_up_x2_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[32]" valueReference="213" description="Edge temperature at heating station fore_up_x6_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[16]" valueReference="177" description="Edge temperature at heating station fore_up_x2_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[33]" valueReference="214" description="Edge temperature at heating station fore_up_x7_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[17]" valueReference="178" description="Edge temperature at heating station fore_up_x3_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[34]" valueReference="215" description="Edge temperature at heating station fore_up_x7_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[18]" valueReference="179" description="Edge temperature at heating station fore_up_x3_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[35]" valueReference="216" description="Edge temperature at heating station fore_up_x7_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[19]" valueReference="180" description="Edge temperature at heating station fore_up_x3_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[36]" valueReference="217" description="Edge temperature at heating station fore_up_x7_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[20]" valueReference="181" description="Edge temperature at heating station fore_up_x3_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[37]" valueReference="218" description="Edge temperature at heating station fore_lo_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[21]" valueReference="182" description="Edge temperature at heating station fore_up_x4_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[38]" valueReference="219" description="Edge temperature at heating station fore_lo_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[22]" valueReference="183" description="Edge temperature at heating station fore_up_x4_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[39]" valueReference="220" description="Edge temperature at heating station fore_lo_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[23]" valueReference="184" description="Edge temperature at heating station fore_up_x4_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[40]" valueReference="221" description="Edge temperature at heating station fore_lo_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[24]" valueReference="185" description="Edge temperature at heating station fore_up_x4_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[41]" valueReference="222" description="Edge temperature at heating station fore_lo_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[25]" valueReference="186" description="Edge temperature at heating station fore_up_x5_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[42]" valueReference="223" description="Edge temperature at heating station fore_lo_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[26]" valueReference="187" description="Edge temperature at heating station fore_up_x5_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[43]" valueReference="224" description="Edge temperature at heating station fore_lo_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[27]" valueReference="188" description="Edge temperature at heating station fore_up_x5_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[44]" valueReference="225" description="Edge temperature at heating station fore_lo_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[28]" valueReference="189" description="Edge temperature at heating station fore_up_x5_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[45]" valueReference="226" description="Edge temperature at heating station fore_lo_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[29]" valueReference="190" description="Edge temperature at heating station fore_up_x6_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[46]" valueReference="227" description="Edge temperature at heating station fore_lo_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[30]" valueReference="191" description="Edge temperature at heating station fore_up_x6_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[47]" valueReference="228" description="Edge temperature at heating station fore_lo_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[31]" valueReference="192" description="Edge temperature at heating station fore_up_x6_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[48]" valueReference="229" description="Edge temperature at heating station fore_lo_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[32]" valueReference="193" description="Edge temperature at heating station fore_up_x6_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[49]" valueReference="230" description="Edge temperature at heating station fore_lo_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[33]" valueReference="194" description="Edge temperature at heating station fore_up_x7_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[50]" valueReference="231" description="Edge temperature at heating station fore_lo_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[34]" valueReference="195" description="Edge temperature at heating station fore_up_x7_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[51]" valueReference="232" description="Edge temperature at heating station fore_lo_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[35]" valueReference="196" description="Edge temperature at heating station fore_up_x7_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[52]" valueReference="233" description="Edge temperature at heating station fore_lo_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[36]" valueReference="197" description="Edge temperature at heating station fore_up_x7_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[53]" valueReference="234" description="Edge temperature at heating station fore_lo_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[37]" valueReference="198" description="Edge temperature at heating station fore_lo_x0_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[54]" valueReference="235" description="Edge temperature at heating station fore_lo_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[38]" valueReference="199" description="Edge temperature at heating station fore_lo_x0_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[55]" valueReference="236" description="Edge temperature at heating station fore_lo_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[39]" valueReference="200" description="Edge temperature at heating station fore_lo_x0_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[56]" valueReference="237" description="Edge temperature at heating station fore_lo_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[40]" valueReference="201" description="Edge temperature at heating station fore_lo_x0_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[57]" valueReference="238" description="Edge temperature at heating station fore_lo_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[41]" valueReference="202" description="Edge temperature at heating station fore_lo_x1_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[58]" valueReference="239" description="Edge temperature at heating station fore_lo_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[42]" valueReference="203" description="Edge temperature at heating station fore_lo_x1_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[59]" valueReference="240" description="Edge temperature at heating station fore_lo_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[43]" valueReference="204" description="Edge temperature at heating station fore_lo_x1_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[60]" valueReference="241" description="Edge temperature at heating station fore_lo_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[44]" valueReference="205" description="Edge temperature at heating station fore_lo_x1_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[61]" valueReference="242" description="Edge temperature at heating station aft_up_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[45]" valueReference="206" description="Edge temperature at heating station fore_lo_x2_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[62]" valueReference="243" description="Edge temperature at heating station aft_up_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[46]" valueReference="207" description="Edge temperature at heating station fore_lo_x2_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[63]" valueReference="244" description="Edge temperature at heating station aft_up_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[47]" valueReference="208" description="Edge temperature at heating station fore_lo_x2_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[64]" valueReference="245" description="Edge temperature at heating station aft_up_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[48]" valueReference="209" description="Edge temperature at heating station fore_lo_x2_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[65]" valueReference="246" description="Edge temperature at heating station aft_up_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[49]" valueReference="210" description="Edge temperature at heating station fore_lo_x3_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[66]" valueReference="247" description="Edge temperature at heating station aft_up_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[50]" valueReference="211" description="Edge temperature at heating station fore_lo_x3_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[67]" valueReference="248" description="Edge temperature at heating station aft_up_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[51]" valueReference="212" description="Edge temperature at heating station fore_lo_x3_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[68]" valueReference="249" description="Edge temperature at heating station aft_up_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[52]" valueReference="213" description="Edge temperature at heating station fore_lo_x3_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[69]" valueReference="250" description="Edge temperature at heating station aft_up_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[53]" valueReference="214" description="Edge temperature at heating station fore_lo_x4_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[70]" valueReference="251" description="Edge temperature at heating station aft_up_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[54]" valueReference="215" description="Edge temperature at heating station fore_lo_x4_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[71]" valueReference="252" description="Edge temperature at heating station aft_up_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[55]" valueReference="216" description="Edge temperature at heating station fore_lo_x4_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[72]" valueReference="253" description="Edge temperature at heating station aft_up_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[56]" valueReference="217" description="Edge temperature at heating station fore_lo_x4_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[73]" valueReference="254" description="Edge temperature at heating station aft_up_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[57]" valueReference="218" description="Edge temperature at heating station fore_lo_x5_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[74]" valueReference="255" description="Edge temperature at heating station aft_up_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[58]" valueReference="219" description="Edge temperature at heating station fore_lo_x5_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[75]" valueReference="256" description="Edge temperature at heating station aft_up_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[59]" valueReference="220" description="Edge temperature at heating station fore_lo_x5_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[76]" valueReference="257" description="Edge temperature at heating station aft_up_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[60]" valueReference="221" description="Edge temperature at heating station fore_lo_x5_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[77]" valueReference="258" description="Edge temperature at heating station aft_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[61]" valueReference="222" description="Edge temperature at heating station aft_up_x0_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[78]" valueReference="259" description="Edge temperature at heating station aft_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[62]" valueReference="223" description="Edge temperature at heating station aft_up_x0_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[79]" valueReference="260" description="Edge temperature at heating station aft_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[63]" valueReference="224" description="Edge temperature at heating station aft_up_x0_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[80]" valueReference="261" description="Edge temperature at heating station aft_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[64]" valueReference="225" description="Edge temperature at heating station aft_up_x0_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[81]" valueReference="262" description="Edge temperature at heating station aft_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[65]" valueReference="226" description="Edge temperature at heating station aft_up_x1_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[82]" valueReference="263" description="Edge temperature at heating station aft_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[66]" valueReference="227" description="Edge temperature at heating station aft_up_x1_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[83]" valueReference="264" description="Edge temperature at heating station aft_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[67]" valueReference="228" description="Edge temperature at heating station aft_up_x1_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[84]" valueReference="265" description="Edge temperature at heating station aft_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[68]" valueReference="229" description="Edge temperature at heating station aft_up_x1_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[85]" valueReference="266" description="Edge temperature at heating station aft_ramp_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[69]" valueReference="230" description="Edge temperature at heating station aft_up_x2_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[86]" valueReference="267" description="Edge temperature at heating station aft_ramp_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[70]" valueReference="231" description="Edge temperature at heating station aft_up_x2_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[87]" valueReference="268" description="Edge temperature at heating station aft_ramp_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[71]" valueReference="232" description="Edge temperature at heating station aft_up_x2_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[88]" valueReference="269" description="Edge temperature at heating station aft_ramp_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[72]" valueReference="233" description="Edge temperature at heating station aft_up_x2_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[89]" valueReference="270" description="Edge temperature at heating station aft_ramp_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[73]" valueReference="234" description="Edge temperature at heating station aft_up_x3_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[90]" valueReference="271" description="Edge temperature at heating station aft_ramp_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[74]" valueReference="235" description="Edge temperature at heating station aft_up_x3_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[91]" valueReference="272" description="Edge temperature at heating station aft_ramp_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[75]" valueReference="236" description="Edge temperature at heating station aft_up_x3_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[92]" valueReference="273" description="Edge temperature at heating station aft_ramp_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[76]" valueReference="237" description="Edge temperature at heating station aft_up_x3_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[93]" valueReference="274" description="Edge temperature at heating station aft_ramp_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[77]" valueReference="238" description="Edge temperature at heating station aft_up_x4_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[94]" valueReference="275" description="Edge temperature at heating station aft_ramp_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[78]" valueReference="239" description="Edge temperature at heating station aft_up_x4_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[95]" valueReference="276" description="Edge temperature at heating station aft_ramp_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[79]" valueReference="240" description="Edge temperature at heating station aft_up_x4_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[96]" valueReference="277" description="Edge temperature at heating station aft_ramp_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[80]" valueReference="241" description="Edge temperature at heating station aft_up_x4_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[97]" valueReference="278" description="Edge temperature at heating station aft_ramp_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[81]" valueReference="242" description="Edge temperature at heating station aft_up_x5_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[98]" valueReference="279" description="Edge temperature at heating station aft_ramp_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[82]" valueReference="243" description="Edge temperature at heating station aft_up_x5_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[99]" valueReference="280" description="Edge temperature at heating station aft_ramp_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[83]" valueReference="244" description="Edge temperature at heating station aft_up_x5_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[100]" valueReference="281" description="Edge temperature at heating station aft_ramp_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[84]" valueReference="245" description="Edge temperature at heating station aft_up_x5_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[101]" valueReference="282" description="Edge temperature at heating station aft_ramp_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[85]" valueReference="246" description="Edge temperature at heating station cowl_x0_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[102]" valueReference="283" description="Edge temperature at heating station aft_ramp_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[86]" valueReference="247" description="Edge temperature at heating station cowl_x0_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[103]" valueReference="284" description="Edge temperature at heating station aft_ramp_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[87]" valueReference="248" description="Edge temperature at heating station cowl_x0_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[104]" valueReference="285" description="Edge temperature at heating station aft_ramp_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[88]" valueReference="249" description="Edge temperature at heating station cowl_x0_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[105]" valueReference="286" description="Edge temperature at heating station cowl_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[89]" valueReference="250" description="Edge temperature at heating station cowl_x1_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[106]" valueReference="287" description="Edge temperature at heating station cowl_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[90]" valueReference="251" description="Edge temperature at heating station cowl_x1_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[107]" valueReference="288" description="Edge temperature at heating station cowl_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[91]" valueReference="252" description="Edge temperature at heating station cowl_x1_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[108]" valueReference="289" description="Edge temperature at heating station cowl_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[92]" valueReference="253" description="Edge temperature at heating station cowl_x1_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[109]" valueReference="290" description="Edge temperature at heating station cowl_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[93]" valueReference="254" description="Edge temperature at heating station cowl_x2_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[110]" valueReference="291" description="Edge temperature at heating station cowl_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[94]" valueReference="255" description="Edge temperature at heating station cowl_x2_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[111]" valueReference="292" description="Edge temperature at heating station cowl_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[95]" valueReference="256" description="Edge temperature at heating station cowl_x2_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[112]" valueReference="293" description="Edge temperature at heating station cowl_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[96]" valueReference="257" description="Edge temperature at heating station cowl_x2_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[113]" valueReference="294" description="Edge temperature at heating station cowl_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[97]" valueReference="258" description="Edge temperature at heating station side_r_x0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[114]" valueReference="295" description="Edge temperature at heating station cowl_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[98]" valueReference="259" description="Edge temperature at heating station side_r_x1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[115]" valueReference="296" description="Edge temperature at heating station cowl_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[99]" valueReference="260" description="Edge temperature at heating station side_r_x2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[116]" valueReference="297" description="Edge temperature at heating station cowl_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[100]" valueReference="261" description="Edge temperature at heating station side_r_x3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[117]" valueReference="298" description="Edge temperature at heating station side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[101]" valueReference="262" description="Edge temperature at heating station side_r_x4" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[118]" valueReference="299" description="Edge temperature at heating station side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[102]" valueReference="263" description="Edge temperature at heating station side_r_x5" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[119]" valueReference="300" description="Edge temperature at heating station side_r_x2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[103]" valueReference="264" description="Edge temperature at heating station side_r_x6" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[120]" valueReference="301" description="Edge temperature at heating station side_r_x3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[104]" valueReference="265" description="Edge temperature at heating station side_r_x7" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[121]" valueReference="302" description="Edge temperature at heating station side_r_x4" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[105]" valueReference="266" description="Edge temperature at heating station engine_side_r_x0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[122]" valueReference="303" description="Edge temperature at heating station side_r_x5" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[106]" valueReference="267" description="Edge temperature at heating station engine_side_r_x1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[123]" valueReference="304" description="Edge temperature at heating station side_r_x6" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[107]" valueReference="268" description="Edge temperature at heating station side_l_x0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[124]" valueReference="305" description="Edge temperature at heating station side_r_x7" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[108]" valueReference="269" description="Edge temperature at heating station side_l_x1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[125]" valueReference="306" description="Edge temperature at heating station engine_side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[109]" valueReference="270" description="Edge temperature at heating station side_l_x2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[126]" valueReference="307" description="Edge temperature at heating station engine_side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[110]" valueReference="271" description="Edge temperature at heating station side_l_x3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[127]" valueReference="308" description="Edge temperature at heating station side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[111]" valueReference="272" description="Edge temperature at heating station side_l_x4" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[128]" valueReference="309" description="Edge temperature at heating station side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[112]" valueReference="273" description="Edge temperature at heating station side_l_x5" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[129]" valueReference="310" description="Edge temperature at heating station side_l_x2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[113]" valueReference="274" description="Edge temperature at heating station side_l_x6" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[130]" valueReference="311" description="Edge temperature at heating station side_l_x3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[114]" valueReference="275" description="Edge temperature at heating station side_l_x7" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[131]" valueReference="312" description="Edge temperature at heating station side_l_x4" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[115]" valueReference="276" description="Edge temperature at heating station engine_side_l_x0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[132]" valueReference="313" description="Edge temperature at heating station side_l_x5" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[116]" valueReference="277" description="Edge temperature at heating station engine_side_l_x1" causality="output" variability="continuous">
       <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[133]" valueReference="314" description="Edge temperature at heating station side_l_x6" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[134]" valueReference="315" description="Edge temperature at heating station side_l_x7" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[135]" valueReference="316" description="Edge temperature at heating station engine_side_l_x0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[136]" valueReference="317" description="Edge temperature at heating station engine_side_l_x1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[1]" valueReference="318" description="Edge Mach number at heating station nose_le_e0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[2]" valueReference="319" description="Edge Mach number at heating station nose_le_e1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[3]" valueReference="320" description="Edge Mach number at heating station nose_le_e2" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[4]" valueReference="321" description="Edge Mach number at heating station nose_le_e3" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[5]" valueReference="322" description="Edge Mach number at heating station fore_up_x0_e0" causality="output" variability="continuous">
-      <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[6]" valueReference="323" description="Edge Mach number at heating station fore_up_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[1]" valueReference="278" description="Edge Mach number at heating station nose_le_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[7]" valueReference="324" description="Edge Mach number at heating station fore_up_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[2]" valueReference="279" description="Edge Mach number at heating station nose_le_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[8]" valueReference="325" description="Edge Mach number at heating station fore_up_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[3]" valueReference="280" description="Edge Mach number at heating station nose_le_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[9]" valueReference="326" description="Edge Mach number at heating station fore_up_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[4]" valueReference="281" description="Edge Mach number at heating station nose_le_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[10]" valueReference="327" description="Edge Mach number at heating station fore_up_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[5]" valueReference="282" description="Edge Mach number at heating station fore_up_x0_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[11]" valueReference="328" description="Edge Mach number at heating station fore_up_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[6]" valueReference="283" description="Edge Mach number at heating station fore_up_x0_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[12]" valueReference="329" description="Edge Mach number at heating station fore_up_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[7]" valueReference="284" description="Edge Mach number at heating station fore_up_x0_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[13]" valueReference="330" description="Edge Mach number at heating station fore_up_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[8]" valueReference="285" description="Edge Mach number at heating station fore_up_x0_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[14]" valueReference="331" description="Edge Mach number at heating station fore_up_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[9]" valueReference="286" description="Edge Mach number at heating station fore_up_x1_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[15]" valueReference="332" description="Edge Mach number at heating station fore_up_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[10]" valueReference="287" description="Edge Mach number at heating station fore_up_x1_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[16]" valueReference="333" description="Edge Mach number at heating station fore_up_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[11]" valueReference="288" description="Edge Mach number at heating station fore_up_x1_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[17]" valueReference="334" description="Edge Mach number at heating station fore_up_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[12]" valueReference="289" description="Edge Mach number at heating station fore_up_x1_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[18]" valueReference="335" description="Edge Mach number at heating station fore_up_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[13]" valueReference="290" description="Edge Mach number at heating station fore_up_x2_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[19]" valueReference="336" description="Edge Mach number at heating station fore_up_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[14]" valueReference="291" description="Edge Mach number at heating station fore_up_x2_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[20]" valueReference="337" description="Edge Mach number at heating station fore_up_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[15]" valueReference="292" description="Edge Mach number at heating station fore_up_x2_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[21]" valueReference="338" description="Edge Mach number at heating station fore_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[16]" valueReference="293" description="Edge Mach number at heating station fore_up_x2_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[22]" valueReference="339" description="Edge Mach number at heating station fore_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[17]" valueReference="294" description="Edge Mach number at heating station fore_up_x3_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[23]" valueReference="340" description="Edge Mach number at heating station fore_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[18]" valueReference="295" description="Edge Mach number at heating station fore_up_x3_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[24]" valueReference="341" description="Edge Mach number at heating station fore_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[19]" valueReference="296" description="Edge Mach number at heating station fore_up_x3_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[25]" valueReference="342" description="Edge Mach number at heating station fore_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[20]" valueReference="297" description="Edge Mach number at heating station fore_up_x3_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[26]" valueReference="343" description="Edge Mach number at heating station fore_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[21]" valueReference="298" description="Edge Mach number at heating station fore_up_x4_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[27]" valueReference="344" description="Edge Mach number at heating station fore_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[22]" valueReference="299" description="Edge Mach number at heating station fore_up_x4_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[28]" valueReference="345" description="Edge Mach number at heating station fore_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[23]" valueReference="300" description="Edge Mach number at heating station fore_up_x4_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[29]" valueReference="346" description="Edge Mach number at heating station fore_up_x6_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[24]" valueReference="301" description="Edge Mach number at heating station fore_up_x4_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[30]" valueReference="347" description="Edge Mach number at heating station fore_up_x6_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[25]" valueReference="302" description="Edge Mach number at heating station fore_up_x5_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[31]" valueReference="348" description="Edge Mach number at heating station fore_up_x6_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[26]" valueReference="303" description="Edge Mach number at heating station fore_up_x5_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[32]" valueReference="349" description="Edge Mach number at heating station fore_up_x6_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[27]" valueReference="304" description="Edge Mach number at heating station fore_up_x5_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[33]" valueReference="350" description="Edge Mach number at heating station fore_up_x7_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[28]" valueReference="305" description="Edge Mach number at heating station fore_up_x5_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[34]" valueReference="351" description="Edge Mach number at heating station fore_up_x7_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[29]" valueReference="306" description="Edge Mach number at heating station fore_up_x6_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[35]" valueReference="352" description="Edge Mach number at heating station fore_up_x7_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[30]" valueReference="307" description="Edge Mach number at heating station fore_up_x6_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[36]" valueReference="353" description="Edge Mach number at heating station fore_up_x7_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[31]" valueReference="308" description="Edge Mach number at heating station fore_up_x6_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[37]" valueReference="354" description="Edge Mach number at heating station fore_lo_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[32]" valueReference="309" description="Edge Mach number at heating station fore_up_x6_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[38]" valueReference="355" description="Edge Mach number at heating station fore_lo_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[33]" valueReference="310" description="Edge Mach number at heating station fore_up_x7_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[39]" valueReference="356" description="Edge Mach number at heating station fore_lo_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[34]" valueReference="311" description="Edge Mach number at heating station fore_up_x7_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[40]" valueReference="357" description="Edge Mach number at heating station fore_lo_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[35]" valueReference="312" description="Edge Mach number at heating station fore_up_x7_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[41]" valueReference="358" description="Edge Mach number at heating station fore_lo_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[36]" valueReference="313" description="Edge Mach number at heating station fore_up_x7_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[42]" valueReference="359" description="Edge Mach number at heating station fore_lo_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[37]" valueReference="314" description="Edge Mach number at heating station fore_lo_x0_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[43]" valueReference="360" description="Edge Mach number at heating station fore_lo_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[38]" valueReference="315" description="Edge Mach number at heating station fore_lo_x0_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[44]" valueReference="361" description="Edge Mach number at heating station fore_lo_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[39]" valueReference="316" description="Edge Mach number at heating station fore_lo_x0_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[45]" valueReference="362" description="Edge Mach number at heating station fore_lo_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[40]" valueReference="317" description="Edge Mach number at heating station fore_lo_x0_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[46]" valueReference="363" description="Edge Mach number at heating station fore_lo_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[41]" valueReference="318" description="Edge Mach number at heating station fore_lo_x1_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[47]" valueReference="364" description="Edge Mach number at heating station fore_lo_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[42]" valueReference="319" description="Edge Mach number at heating station fore_lo_x1_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[48]" valueReference="365" description="Edge Mach number at heating station fore_lo_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[43]" valueReference="320" description="Edge Mach number at heating station fore_lo_x1_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[49]" valueReference="366" description="Edge Mach number at heating station fore_lo_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[44]" valueReference="321" description="Edge Mach number at heating station fore_lo_x1_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[50]" valueReference="367" description="Edge Mach number at heating station fore_lo_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[45]" valueReference="322" description="Edge Mach number at heating station fore_lo_x2_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[51]" valueReference="368" description="Edge Mach number at heating station fore_lo_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[46]" valueReference="323" description="Edge Mach number at heating station fore_lo_x2_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[52]" valueReference="369" description="Edge Mach number at heating station fore_lo_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[47]" valueReference="324" description="Edge Mach number at heating station fore_lo_x2_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[53]" valueReference="370" description="Edge Mach number at heating station fore_lo_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[48]" valueReference="325" description="Edge Mach number at heating station fore_lo_x2_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[54]" valueReference="371" description="Edge Mach number at heating station fore_lo_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[49]" valueReference="326" description="Edge Mach number at heating station fore_lo_x3_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[55]" valueReference="372" description="Edge Mach number at heating station fore_lo_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[50]" valueReference="327" description="Edge Mach number at heating station fore_lo_x3_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[56]" valueReference="373" description="Edge Mach number at heating station fore_lo_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[51]" valueReference="328" description="Edge Mach number at heating station fore_lo_x3_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[57]" valueReference="374" description="Edge Mach number at heating station fore_lo_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[52]" valueReference="329" description="Edge Mach number at heating station fore_lo_x3_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[58]" valueReference="375" description="Edge Mach number at heating station fore_lo_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[53]" valueReference="330" description="Edge Mach number at heating station fore_lo_x4_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[59]" valueReference="376" description="Edge Mach number at heating station fore_lo_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[54]" valueReference="331" description="Edge Mach number at heating station fore_lo_x4_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[60]" valueReference="377" description="Edge Mach number at heating station fore_lo_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[55]" valueReference="332" description="Edge Mach number at heating station fore_lo_x4_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[61]" valueReference="378" description="Edge Mach number at heating station aft_up_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[56]" valueReference="333" description="Edge Mach number at heating station fore_lo_x4_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[62]" valueReference="379" description="Edge Mach number at heating station aft_up_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[57]" valueReference="334" description="Edge Mach number at heating station fore_lo_x5_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[63]" valueReference="380" description="Edge Mach number at heating station aft_up_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[58]" valueReference="335" description="Edge Mach number at heating station fore_lo_x5_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[64]" valueReference="381" description="Edge Mach number at heating station aft_up_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[59]" valueReference="336" description="Edge Mach number at heating station fore_lo_x5_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[65]" valueReference="382" description="Edge Mach number at heating station aft_up_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[60]" valueReference="337" description="Edge Mach number at heating station fore_lo_x5_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[66]" valueReference="383" description="Edge Mach number at heating station aft_up_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[61]" valueReference="338" description="Edge Mach number at heating station aft_up_x0_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[67]" valueReference="384" description="Edge Mach number at heating station aft_up_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[62]" valueReference="339" description="Edge Mach number at heating station aft_up_x0_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[68]" valueReference="385" description="Edge Mach number at heating station aft_up_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[63]" valueReference="340" description="Edge Mach number at heating station aft_up_x0_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[69]" valueReference="386" description="Edge Mach number at heating station aft_up_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[64]" valueReference="341" description="Edge Mach number at heating station aft_up_x0_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[70]" valueReference="387" description="Edge Mach number at heating station aft_up_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[65]" valueReference="342" description="Edge Mach number at heating station aft_up_x1_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[71]" valueReference="388" description="Edge Mach number at heating station aft_up_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[66]" valueReference="343" description="Edge Mach number at heating station aft_up_x1_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[72]" valueReference="389" description="Edge Mach number at heating station aft_up_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[67]" valueReference="344" description="Edge Mach number at heating station aft_up_x1_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[73]" valueReference="390" description="Edge Mach number at heating station aft_up_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[68]" valueReference="345" description="Edge Mach number at heating station aft_up_x1_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[74]" valueReference="391" description="Edge Mach number at heating station aft_up_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[69]" valueReference="346" description="Edge Mach number at heating station aft_up_x2_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[75]" valueReference="392" description="Edge Mach number at heating station aft_up_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[70]" valueReference="347" description="Edge Mach number at heating station aft_up_x2_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[76]" valueReference="393" description="Edge Mach number at heating station aft_up_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[71]" valueReference="348" description="Edge Mach number at heating station aft_up_x2_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[77]" valueReference="394" description="Edge Mach number at heating station aft_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[72]" valueReference="349" description="Edge Mach number at heating station aft_up_x2_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[78]" valueReference="395" description="Edge Mach number at heating station aft_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[73]" valueReference="350" description="Edge Mach number at heating station aft_up_x3_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[79]" valueReference="396" description="Edge Mach number at heating station aft_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[74]" valueReference="351" description="Edge Mach number at heating station aft_up_x3_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[80]" valueReference="397" description="Edge Mach number at heating station aft_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[75]" valueReference="352" description="Edge Mach number at heating station aft_up_x3_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[81]" valueReference="398" description="Edge Mach number at heating station aft_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[76]" valueReference="353" description="Edge Mach number at heating station aft_up_x3_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[82]" valueReference="399" description="Edge Mach number at heating station aft_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[77]" valueReference="354" description="Edge Mach number at heating station aft_up_x4_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[83]" valueReference="400" description="Edge Mach number at heating station aft_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[78]" valueReference="355" description="Edge Mach number at heating station aft_up_x4_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[84]" valueReference="401" description="Edge Mach number at heating station aft_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[79]" valueReference="356" description="Edge Mach number at heating station aft_up_x4_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[85]" valueReference="402" description="Edge Mach number at heating station aft_ramp_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[80]" valueReference="357" description="Edge Mach number at heating station aft_up_x4_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[86]" valueReference="403" description="Edge Mach number at heating station aft_ramp_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[81]" valueReference="358" description="Edge Mach number at heating station aft_up_x5_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[87]" valueReference="404" description="Edge Mach number at heating station aft_ramp_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[82]" valueReference="359" description="Edge Mach number at heating station aft_up_x5_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[88]" valueReference="405" description="Edge Mach number at heating station aft_ramp_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[83]" valueReference="360" description="Edge Mach number at heating station aft_up_x5_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[89]" valueReference="406" description="Edge Mach number at heating station aft_ramp_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[84]" valueReference="361" description="Edge Mach number at heating station aft_up_x5_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[90]" valueReference="407" description="Edge Mach number at heating station aft_ramp_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[85]" valueReference="362" description="Edge Mach number at heating station cowl_x0_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[91]" valueReference="408" description="Edge Mach number at heating station aft_ramp_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[86]" valueReference="363" description="Edge Mach number at heating station cowl_x0_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[92]" valueReference="409" description="Edge Mach number at heating station aft_ramp_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[87]" valueReference="364" description="Edge Mach number at heating station cowl_x0_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[93]" valueReference="410" description="Edge Mach number at heating station aft_ramp_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[88]" valueReference="365" description="Edge Mach number at heating station cowl_x0_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[94]" valueReference="411" description="Edge Mach number at heating station aft_ramp_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[89]" valueReference="366" description="Edge Mach number at heating station cowl_x1_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[95]" valueReference="412" description="Edge Mach number at heating station aft_ramp_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[90]" valueReference="367" description="Edge Mach number at heating station cowl_x1_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[96]" valueReference="413" description="Edge Mach number at heating station aft_ramp_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[91]" valueReference="368" description="Edge Mach number at heating station cowl_x1_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[97]" valueReference="414" description="Edge Mach number at heating station aft_ramp_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[92]" valueReference="369" description="Edge Mach number at heating station cowl_x1_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[98]" valueReference="415" description="Edge Mach number at heating station aft_ramp_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[93]" valueReference="370" description="Edge Mach number at heating station cowl_x2_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[99]" valueReference="416" description="Edge Mach number at heating station aft_ramp_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[94]" valueReference="371" description="Edge Mach number at heating station cowl_x2_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[100]" valueReference="417" description="Edge Mach number at heating station aft_ramp_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[95]" valueReference="372" description="Edge Mach number at heating station cowl_x2_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[101]" valueReference="418" description="Edge Mach number at heating station aft_ramp_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[96]" valueReference="373" description="Edge Mach number at heating station cowl_x2_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[102]" valueReference="419" description="Edge Mach number at heating station aft_ramp_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[97]" valueReference="374" description="Edge Mach number at heating station side_r_x0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[103]" valueReference="420" description="Edge Mach number at heating station aft_ramp_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[98]" valueReference="375" description="Edge Mach number at heating station side_r_x1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[104]" valueReference="421" description="Edge Mach number at heating station aft_ramp_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[99]" valueReference="376" description="Edge Mach number at heating station side_r_x2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[105]" valueReference="422" description="Edge Mach number at heating station cowl_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[100]" valueReference="377" description="Edge Mach number at heating station side_r_x3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[106]" valueReference="423" description="Edge Mach number at heating station cowl_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[101]" valueReference="378" description="Edge Mach number at heating station side_r_x4" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[107]" valueReference="424" description="Edge Mach number at heating station cowl_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[102]" valueReference="379" description="Edge Mach number at heating station side_r_x5" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[108]" valueReference="425" description="Edge Mach number at heating station cowl_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[103]" valueReference="380" description="Edge Mach number at heating station side_r_x6" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[109]" valueReference="426" description="Edge Mach number at heating station cowl_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[104]" valueReference="381" description="Edge Mach number at heating station side_r_x7" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[110]" valueReference="427" description="Edge Mach number at heating station cowl_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[105]" valueReference="382" description="Edge Mach number at heating station engine_side_r_x0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[111]" valueReference="428" description="Edge Mach number at heating station cowl_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[106]" valueReference="383" description="Edge Mach number at heating station engine_side_r_x1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[112]" valueReference="429" description="Edge Mach number at heating station cowl_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[107]" valueReference="384" description="Edge Mach number at heating station side_l_x0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[113]" valueReference="430" description="Edge Mach number at heating station cowl_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[108]" valueReference="385" description="Edge Mach number at heating station side_l_x1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[114]" valueReference="431" description="Edge Mach number at heating station cowl_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[109]" valueReference="386" description="Edge Mach number at heating station side_l_x2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[115]" valueReference="432" description="Edge Mach number at heating station cowl_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[110]" valueReference="387" description="Edge Mach number at heating station side_l_x3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[116]" valueReference="433" description="Edge Mach number at heating station cowl_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[111]" valueReference="388" description="Edge Mach number at heating station side_l_x4" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[117]" valueReference="434" description="Edge Mach number at heating station side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[112]" valueReference="389" description="Edge Mach number at heating station side_l_x5" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[118]" valueReference="435" description="Edge Mach number at heating station side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[113]" valueReference="390" description="Edge Mach number at heating station side_l_x6" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[119]" valueReference="436" description="Edge Mach number at heating station side_r_x2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[114]" valueReference="391" description="Edge Mach number at heating station side_l_x7" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[120]" valueReference="437" description="Edge Mach number at heating station side_r_x3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[115]" valueReference="392" description="Edge Mach number at heating station engine_side_l_x0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[121]" valueReference="438" description="Edge Mach number at heating station side_r_x4" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[116]" valueReference="393" description="Edge Mach number at heating station engine_side_l_x1" causality="output" variability="continuous">
       <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[122]" valueReference="439" description="Edge Mach number at heating station side_r_x5" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[123]" valueReference="440" description="Edge Mach number at heating station side_r_x6" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[124]" valueReference="441" description="Edge Mach number at heating station side_r_x7" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[125]" valueReference="442" description="Edge Mach number at heating station engine_side_r_x0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[126]" valueReference="443" description="Edge Mach number at heating station engine_side_r_x1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[127]" valueReference="444" description="Edge Mach number at heating station side_l_x0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[128]" valueReference="445" description="Edge Mach number at heating station side_l_x1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[129]" valueReference="446" description="Edge Mach number at heating station side_l_x2" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[130]" valueReference="447" description="Edge Mach number at heating station side_l_x3" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[131]" valueReference="448" description="Edge Mach number at heating station side_l_x4" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[132]" valueReference="449" description="Edge Mach number at heating station side_l_x5" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[133]" valueReference="450" description="Edge Mach number at heating station side_l_x6" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[134]" valueReference="451" description="Edge Mach number at heating station side_l_x7" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[135]" valueReference="452" description="Edge Mach number at heating station engine_side_l_x0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[136]" valueReference="453" description="Edge Mach number at heating station engine_side_l_x1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[1]" valueReference="454" description="Edge velocity at heating station nose_le_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[2]" valueReference="455" description="Edge velocity at heating station nose_le_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[3]" valueReference="456" description="Edge velocity at heating station nose_le_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[4]" valueReference="457" description="Edge velocity at heating station nose_le_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[5]" valueReference="458" description="Edge velocity at heating station fore_up_x0_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[6]" valueReference="459" description="Edge velocity at heating station fore_up_x0_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[7]" valueReference="460" description="Edge velocity at heating station fore_up_x0_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[8]" valueReference="461" description="Edge velocity at heating station fore_up_x0_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[9]" valueReference="462" description="Edge velocity at heating station fore_up_x1_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[10]" valueReference="463" description="Edge velocity at heating station fore_up_x1_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[11]" valueReference="464" description="Edge velocity at heating station fore_up_x1_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[12]" valueReference="465" description="Edge velocity at heating station fore_up_x1_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[13]" valueReference="466" description="Edge velocity at heating station fore_up_x2_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[14]" valueReference="467" description="Edge velocity at heating station fore_up_x2_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[15]" valueReference="468" description="Edge velocity at heating station fore_up_x2_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[16]" valueReference="469" description="Edge velocity at heating station fore_up_x2_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[17]" valueReference="470" description="Edge velocity at heating station fore_up_x3_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[18]" valueReference="471" description="Edge velocity at heating station fore_up_x3_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[19]" valueReference="472" description="Edge velocity at heating station fore_up_x3_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[20]" valueReference="473" description="Edge velocity at heating station fore_up_x3_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[21]" valueReference="474" description="Edge velocity at heating station fore_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[1]" valueReference="394" description="Edge velocity at heating station nose_le_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[22]" valueReference="475" description="Edge velocity at heating station fore_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[2]" valueReference="395" description="Edge velocity at heating station nose_le_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[23]" valueReference="476" description="Edge velocity at heating station fore_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[3]" valueReference="396" description="Edge velocity at heating station nose_le_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[24]" valueReference="477" description="Edge velocity at heating station fore_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[4]" valueReference="397" description="Edge velocity at heating station nose_le_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[25]" valueReference="478" description="Edge velocity at heating station fore_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[5]" valueReference="398" description="Edge velocity at heating station fore_up_x0_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[26]" valueReference="479" description="Edge velocity at heating station fore_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[6]" valueReference="399" description="Edge velocity at heating station fore_up_x0_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[27]" valueReference="480" description="Edge velocity at heating station fore_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[7]" valueReference="400" description="Edge velocity at heating station fore_up_x0_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[28]" valueReference="481" description="Edge velocity at heating station fore_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[8]" valueReference="401" description="Edge velocity at heating station fore_up_x0_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[29]" valueReference="482" description="Edge velocity at heating station fore_up_x6_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[9]" valueReference="402" description="Edge velocity at heating station fore_up_x1_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[30]" valueReference="483" description="Edge velocity at heating station fore_up_x6_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[10]" valueReference="403" description="Edge velocity at heating station fore_up_x1_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[31]" valueReference="484" description="Edge velocity at heating station fore_up_x6_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[11]" valueReference="404" description="Edge velocity at heating station fore_up_x1_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[32]" valueReference="485" description="Edge velocity at heating station fore_up_x6_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[12]" valueReference="405" description="Edge velocity at heating station fore_up_x1_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[33]" valueReference="486" description="Edge velocity at heating station fore_up_x7_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[13]" valueReference="406" description="Edge velocity at heating station fore_up_x2_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[34]" valueReference="487" description="Edge velocity at heating station fore_up_x7_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[14]" valueReference="407" description="Edge velocity at heating station fore_up_x2_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[35]" valueReference="488" description="Edge velocity at heating station fore_up_x7_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[15]" valueReference="408" description="Edge velocity at heating station fore_up_x2_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[36]" valueReference="489" description="Edge velocity at heating station fore_up_x7_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[16]" valueReference="409" description="Edge velocity at heating station fore_up_x2_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[37]" valueReference="490" description="Edge velocity at heating station fore_lo_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[17]" valueReference="410" description="Edge velocity at heating station fore_up_x3_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[38]" valueReference="491" description="Edge velocity at heating station fore_lo_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[18]" valueReference="411" description="Edge velocity at heating station fore_up_x3_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[39]" valueReference="492" description="Edge velocity at heating station fore_lo_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[19]" valueReference="412" description="Edge velocity at heating station fore_up_x3_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[40]" valueReference="493" description="Edge velocity at heating station fore_lo_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[20]" valueReference="413" description="Edge velocity at heating station fore_up_x3_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[41]" valueReference="494" description="Edge velocity at heating station fore_lo_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[21]" valueReference="414" description="Edge velocity at heating station fore_up_x4_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[42]" valueReference="495" description="Edge velocity at heating station fore_lo_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[22]" valueReference="415" description="Edge velocity at heating station fore_up_x4_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[43]" valueReference="496" description="Edge velocity at heating station fore_lo_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[23]" valueReference="416" description="Edge velocity at heating station fore_up_x4_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[44]" valueReference="497" description="Edge velocity at heating station fore_lo_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[24]" valueReference="417" description="Edge velocity at heating station fore_up_x4_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[45]" valueReference="498" description="Edge velocity at heating station fore_lo_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[25]" valueReference="418" description="Edge velocity at heating station fore_up_x5_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[46]" valueReference="499" description="Edge velocity at heating station fore_lo_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[26]" valueReference="419" description="Edge velocity at heating station fore_up_x5_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[47]" valueReference="500" description="Edge velocity at heating station fore_lo_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[27]" valueReference="420" description="Edge velocity at heating station fore_up_x5_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[48]" valueReference="501" description="Edge velocity at heating station fore_lo_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[28]" valueReference="421" description="Edge velocity at heating station fore_up_x5_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[49]" valueReference="502" description="Edge velocity at heating station fore_lo_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[29]" valueReference="422" description="Edge velocity at heating station fore_up_x6_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[50]" valueReference="503" description="Edge velocity at heating station fore_lo_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[30]" valueReference="423" description="Edge velocity at heating station fore_up_x6_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[51]" valueReference="504" description="Edge velocity at heating station fore_lo_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[31]" valueReference="424" description="Edge velocity at heating station fore_up_x6_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[52]" valueReference="505" description="Edge velocity at heating station fore_lo_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[32]" valueReference="425" description="Edge velocity at heating station fore_up_x6_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[53]" valueReference="506" description="Edge velocity at heating station fore_lo_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[33]" valueReference="426" description="Edge velocity at heating station fore_up_x7_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[54]" valueReference="507" description="Edge velocity at heating station fore_lo_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[34]" valueReference="427" description="Edge velocity at heating station fore_up_x7_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[55]" valueReference="508" description="Edge velocity at heating station fore_lo_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[35]" valueReference="428" description="Edge velocity at heating station fore_up_x7_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[56]" valueReference="509" description="Edge velocity at heating station fore_lo_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[36]" valueReference="429" description="Edge velocity at heating station fore_up_x7_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[57]" valueReference="510" description="Edge velocity at heating station fore_lo_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[37]" valueReference="430" description="Edge velocity at heating station fore_lo_x0_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[58]" valueReference="511" description="Edge velocity at heating station fore_lo_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[38]" valueReference="431" description="Edge velocity at heating station fore_lo_x0_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[59]" valueReference="512" description="Edge velocity at heating station fore_lo_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[39]" valueReference="432" description="Edge velocity at heating station fore_lo_x0_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[60]" valueReference="513" description="Edge velocity at heating station fore_lo_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[40]" valueReference="433" description="Edge velocity at heating station fore_lo_x0_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[61]" valueReference="514" description="Edge velocity at heating station aft_up_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[41]" valueReference="434" description="Edge velocity at heating station fore_lo_x1_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[62]" valueReference="515" description="Edge velocity at heating station aft_up_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[42]" valueReference="435" description="Edge velocity at heating station fore_lo_x1_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[63]" valueReference="516" description="Edge velocity at heating station aft_up_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[43]" valueReference="436" description="Edge velocity at heating station fore_lo_x1_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[64]" valueReference="517" description="Edge velocity at heating station aft_up_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[44]" valueReference="437" description="Edge velocity at heating station fore_lo_x1_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[65]" valueReference="518" description="Edge velocity at heating station aft_up_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[45]" valueReference="438" description="Edge velocity at heating station fore_lo_x2_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[66]" valueReference="519" description="Edge velocity at heating station aft_up_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[46]" valueReference="439" description="Edge velocity at heating station fore_lo_x2_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[67]" valueReference="520" description="Edge velocity at heating station aft_up_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[47]" valueReference="440" description="Edge velocity at heating station fore_lo_x2_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[68]" valueReference="521" description="Edge velocity at heating station aft_up_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[48]" valueReference="441" description="Edge velocity at heating station fore_lo_x2_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[69]" valueReference="522" description="Edge velocity at heating station aft_up_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[49]" valueReference="442" description="Edge velocity at heating station fore_lo_x3_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[70]" valueReference="523" description="Edge velocity at heating station aft_up_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[50]" valueReference="443" description="Edge velocity at heating station fore_lo_x3_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[71]" valueReference="524" description="Edge velocity at heating station aft_up_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[51]" valueReference="444" description="Edge velocity at heating station fore_lo_x3_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[72]" valueReference="525" description="Edge velocity at heating station aft_up_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[52]" valueReference="445" description="Edge velocity at heating station fore_lo_x3_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[73]" valueReference="526" description="Edge velocity at heating station aft_up_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[53]" valueReference="446" description="Edge velocity at heating station fore_lo_x4_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[74]" valueReference="527" description="Edge velocity at heating station aft_up_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[54]" valueReference="447" description="Edge velocity at heating station fore_lo_x4_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[75]" valueReference="528" description="Edge velocity at heating station aft_up_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[55]" valueReference="448" description="Edge velocity at heating station fore_lo_x4_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[76]" valueReference="529" description="Edge velocity at heating station aft_up_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[56]" valueReference="449" description="Edge velocity at heating station fore_lo_x4_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[77]" valueReference="530" description="Edge velocity at heating station aft_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[57]" valueReference="450" description="Edge velocity at heating station fore_lo_x5_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[78]" valueReference="531" description="Edge velocity at heating station aft_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[58]" valueReference="451" description="Edge velocity at heating station fore_lo_x5_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[79]" valueReference="532" description="Edge velocity at heating station aft_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[59]" valueReference="452" description="Edge velocity at heating station fore_lo_x5_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[80]" valueReference="533" description="Edge velocity at heating station aft_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[60]" valueReference="453" description="Edge velocity at heating station fore_lo_x5_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[81]" valueReference="534" description="Edge velocity at heating station aft_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[61]" valueReference="454" description="Edge velocity at heating station aft_up_x0_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[82]" valueReference="535" description="Edge velocity at heating station aft_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[62]" valueReference="455" description="Edge velocity at heating station aft_up_x0_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[83]" valueReference="536" description="Edge velocity at heating station aft_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[63]" valueReference="456" description="Edge velocity at heating station aft_up_x0_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[84]" valueReference="537" description="Edge velocity at heating station aft_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[64]" valueReference="457" description="Edge velocity at heating station aft_up_x0_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[85]" valueReference="538" description="Edge velocity at heating station aft_ramp_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[65]" valueReference="458" description="Edge velocity at heating station aft_up_x1_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[86]" valueReference="539" description="Edge velocity at heating station aft_ramp_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[66]" valueReference="459" description="Edge velocity at heating station aft_up_x1_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[87]" valueReference="540" description="Edge velocity at heating station aft_ramp_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[67]" valueReference="460" description="Edge velocity at heating station aft_up_x1_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[88]" valueReference="541" description="Edge velocity at heating station aft_ramp_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[68]" valueReference="461" description="Edge velocity at heating station aft_up_x1_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[89]" valueReference="542" description="Edge velocity at heating station aft_ramp_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[69]" valueReference="462" description="Edge velocity at heating station aft_up_x2_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[90]" valueReference="543" description="Edge velocity at heating station aft_ramp_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[70]" valueReference="463" description="Edge velocity at heating station aft_up_x2_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[91]" valueReference="544" description="Edge velocity at heating station aft_ramp_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[71]" valueReference="464" description="Edge velocity at heating station aft_up_x2_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[92]" valueReference="545" description="Edge velocity at heating station aft_ramp_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[72]" valueReference="465" description="Edge velocity at heating station aft_up_x2_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[93]" valueReference="546" description="Edge velocity at heating station aft_ramp_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[73]" valueReference="466" description="Edge velocity at heating station aft_up_x3_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[94]" valueReference="547" description="Edge velocity at heating station aft_ramp_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[74]" valueReference="467" description="Edge velocity at heating station aft_up_x3_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[95]" valueReference="548" description="Edge velocity at heating station aft_ramp_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[75]" valueReference="468" description="Edge velocity at heating station aft_up_x3_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[96]" valueReference="549" description="Edge velocity at heating station aft_ramp_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[76]" valueReference="469" description="Edge velocity at heating station aft_up_x3_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[97]" valueReference="550" description="Edge velocity at heating station aft_ramp_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[77]" valueReference="470" description="Edge velocity at heating station aft_up_x4_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[98]" valueReference="551" description="Edge velocity at heating station aft_ramp_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[78]" valueReference="471" description="Edge velocity at heating station aft_up_x4_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[99]" valueReference="552" description="Edge velocity at heating station aft_ramp_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[79]" valueReference="472" description="Edge velocity at heating station aft_up_x4_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[100]" valueReference="553" description="Edge velocity at heating station aft_ramp_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[80]" valueReference="473" description="Edge velocity at heating station aft_up_x4_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[101]" valueReference="554" description="Edge velocity at heating station aft_ramp_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[81]" valueReference="474" description="Edge velocity at heating station aft_up_x5_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[102]" valueReference="555" description="Edge velocity at heating station aft_ramp_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[82]" valueReference="475" description="Edge velocity at heating station aft_up_x5_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[103]" valueReference="556" description="Edge velocity at heating station aft_ramp_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[83]" valueReference="476" description="Edge velocity at heating station aft_up_x5_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[104]" valueReference="557" description="Edge velocity at heating station aft_ramp_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[84]" valueReference="477" description="Edge velocity at heating station aft_up_x5_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[105]" valueReference="558" description="Edge velocity at heating station cowl_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[85]" valueReference="478" description="Edge velocity at heating station cowl_x0_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[106]" valueReference="559" description="Edge velocity at heating station cowl_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[86]" valueReference="479" description="Edge velocity at heating station cowl_x0_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[107]" valueReference="560" description="Edge velocity at heating station cowl_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[87]" valueReference="480" description="Edge velocity at heating station cowl_x0_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[108]" valueReference="561" description="Edge velocity at heating station cowl_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[88]" valueReference="481" description="Edge velocity at heating station cowl_x0_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[109]" valueReference="562" description="Edge velocity at heating station cowl_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[89]" valueReference="482" description="Edge velocity at heating station cowl_x1_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[110]" valueReference="563" description="Edge velocity at heating station cowl_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[90]" valueReference="483" description="Edge velocity at heating station cowl_x1_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[111]" valueReference="564" description="Edge velocity at heating station cowl_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[91]" valueReference="484" description="Edge velocity at heating station cowl_x1_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[112]" valueReference="565" description="Edge velocity at heating station cowl_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[92]" valueReference="485" description="Edge velocity at heating station cowl_x1_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[113]" valueReference="566" description="Edge velocity at heating station cowl_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[93]" valueReference="486" description="Edge velocity at heating station cowl_x2_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[114]" valueReference="567" description="Edge velocity at heating station cowl_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[94]" valueReference="487" description="Edge velocity at heating station cowl_x2_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[115]" valueReference="568" description="Edge velocity at heating station cowl_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[95]" valueReference="488" description="Edge velocity at heating station cowl_x2_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[116]" valueReference="569" description="Edge velocity at heating station cowl_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[96]" valueReference="489" description="Edge velocity at heating station cowl_x2_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[117]" valueReference="570" description="Edge velocity at heating station side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[97]" valueReference="490" description="Edge velocity at heating station side_r_x0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[118]" valueReference="571" description="Edge velocity at heating station side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[98]" valueReference="491" description="Edge velocity at heating station side_r_x1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[119]" valueReference="572" description="Edge velocity at heating station side_r_x2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[99]" valueReference="492" description="Edge velocity at heating station side_r_x2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[120]" valueReference="573" description="Edge velocity at heating station side_r_x3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[100]" valueReference="493" description="Edge velocity at heating station side_r_x3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[121]" valueReference="574" description="Edge velocity at heating station side_r_x4" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[101]" valueReference="494" description="Edge velocity at heating station side_r_x4" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[122]" valueReference="575" description="Edge velocity at heating station side_r_x5" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[102]" valueReference="495" description="Edge velocity at heating station side_r_x5" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[123]" valueReference="576" description="Edge velocity at heating station side_r_x6" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[103]" valueReference="496" description="Edge velocity at heating station side_r_x6" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[124]" valueReference="577" description="Edge velocity at heating station side_r_x7" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[104]" valueReference="497" description="Edge velocity at heating station side_r_x7" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[125]" valueReference="578" description="Edge velocity at heating station engine_side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[105]" valueReference="498" description="Edge velocity at heating station engine_side_r_x0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[126]" valueReference="579" description="Edge velocity at heating station engine_side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[106]" valueReference="499" description="Edge velocity at heating station engine_side_r_x1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[127]" valueReference="580" description="Edge velocity at heating station side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[107]" valueReference="500" description="Edge velocity at heating station side_l_x0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[128]" valueReference="581" description="Edge velocity at heating station side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[108]" valueReference="501" description="Edge velocity at heating station side_l_x1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[129]" valueReference="582" description="Edge velocity at heating station side_l_x2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[109]" valueReference="502" description="Edge velocity at heating station side_l_x2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[130]" valueReference="583" description="Edge velocity at heating station side_l_x3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[110]" valueReference="503" description="Edge velocity at heating station side_l_x3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[131]" valueReference="584" description="Edge velocity at heating station side_l_x4" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[111]" valueReference="504" description="Edge velocity at heating station side_l_x4" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[132]" valueReference="585" description="Edge velocity at heating station side_l_x5" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[112]" valueReference="505" description="Edge velocity at heating station side_l_x5" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[133]" valueReference="586" description="Edge velocity at heating station side_l_x6" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[113]" valueReference="506" description="Edge velocity at heating station side_l_x6" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[134]" valueReference="587" description="Edge velocity at heating station side_l_x7" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[114]" valueReference="507" description="Edge velocity at heating station side_l_x7" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[135]" valueReference="588" description="Edge velocity at heating station engine_side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[115]" valueReference="508" description="Edge velocity at heating station engine_side_l_x0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[136]" valueReference="589" description="Edge velocity at heating station engine_side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[116]" valueReference="509" description="Edge velocity at heating station engine_side_l_x1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -2310,86 +2070,6 @@
       <Unknown index="508" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="509" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="510" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="511" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="512" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="513" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="514" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="515" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="516" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="517" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="518" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="519" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="520" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="521" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="522" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="523" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="524" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="525" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="526" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="527" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="528" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="529" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="530" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="531" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="532" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="533" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="534" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="535" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="536" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="537" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="538" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="539" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="540" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="541" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="542" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="543" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="544" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="545" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="546" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="547" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="548" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="549" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="550" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="551" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="552" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="553" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="554" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="555" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="556" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="557" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="558" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="559" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="560" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="561" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="562" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="563" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="564" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="565" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="566" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="567" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="568" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="569" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="570" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="571" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="572" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="573" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="574" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="575" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="576" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="577" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="578" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="579" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="580" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="581" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="582" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="583" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="584" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="585" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="586" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="587" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="588" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="589" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="590" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="29"/>
@@ -2874,86 +2554,6 @@
       <Unknown index="508"/>
       <Unknown index="509"/>
       <Unknown index="510"/>
-      <Unknown index="511"/>
-      <Unknown index="512"/>
-      <Unknown index="513"/>
-      <Unknown index="514"/>
-      <Unknown index="515"/>
-      <Unknown index="516"/>
-      <Unknown index="517"/>
-      <Unknown index="518"/>
-      <Unknown index="519"/>
-      <Unknown index="520"/>
-      <Unknown index="521"/>
-      <Unknown index="522"/>
-      <Unknown index="523"/>
-      <Unknown index="524"/>
-      <Unknown index="525"/>
-      <Unknown index="526"/>
-      <Unknown index="527"/>
-      <Unknown index="528"/>
-      <Unknown index="529"/>
-      <Unknown index="530"/>
-      <Unknown index="531"/>
-      <Unknown index="532"/>
-      <Unknown index="533"/>
-      <Unknown index="534"/>
-      <Unknown index="535"/>
-      <Unknown index="536"/>
-      <Unknown index="537"/>
-      <Unknown index="538"/>
-      <Unknown index="539"/>
-      <Unknown index="540"/>
-      <Unknown index="541"/>
-      <Unknown index="542"/>
-      <Unknown index="543"/>
-      <Unknown index="544"/>
-      <Unknown index="545"/>
-      <Unknown index="546"/>
-      <Unknown index="547"/>
-      <Unknown index="548"/>
-      <Unknown index="549"/>
-      <Unknown index="550"/>
-      <Unknown index="551"/>
-      <Unknown index="552"/>
-      <Unknown index="553"/>
-      <Unknown index="554"/>
-      <Unknown index="555"/>
-      <Unknown index="556"/>
-      <Unknown index="557"/>
-      <Unknown index="558"/>
-      <Unknown index="559"/>
-      <Unknown index="560"/>
-      <Unknown index="561"/>
-      <Unknown index="562"/>
-      <Unknown index="563"/>
-      <Unknown index="564"/>
-      <Unknown index="565"/>
-      <Unknown index="566"/>
-      <Unknown index="567"/>
-      <Unknown index="568"/>
-      <Unknown index="569"/>
-      <Unknown index="570"/>
-      <Unknown index="571"/>
-      <Unknown index="572"/>
-      <Unknown index="573"/>
-      <Unknown index="574"/>
-      <Unknown index="575"/>
-      <Unknown index="576"/>
-      <Unknown index="577"/>
-      <Unknown index="578"/>
-      <Unknown index="579"/>
-      <Unknown index="580"/>
-      <Unknown index="581"/>
-      <Unknown index="582"/>
-      <Unknown index="583"/>
-      <Unknown index="584"/>
-      <Unknown index="585"/>
-      <Unknown index="586"/>
-      <Unknown index="587"/>
-      <Unknown index="588"/>
-      <Unknown index="589"/>
-      <Unknown index="590"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

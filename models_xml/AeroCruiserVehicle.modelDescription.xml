@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserVehicle" guid="{d2b95515-07c7-ab13-0670-50f6a8626412}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+bd1643f895d6" description="Aerodynamic loads of the the whole AFRL cruiser, rigid, for monolithic runs: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserVehicle" guid="{5644440d-4060-dfe1-1a8b-34558d4c6ca4}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+bd1643f895d6" description="Aerodynamic loads of the the whole AFRL cruiser, rigid, for monolithic runs: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroCruiserVehicle" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+bd1643f895d6" codeHash="bd1643f895d685cab4283c09fd7963f8b3f7837bf112f464c92b5fc9429367e3" bundle="hsvlib_bd1643f895d6" pythonfmu="0.7.0" dataRecipe="687f26a5541c0163bee179c0d648b74880c4565193b064fa4b3a881f83be6107"/>
+      <Build id="0.1.0+bd1643f895d6" codeHash="bd1643f895d685cab4283c09fd7963f8b3f7837bf112f464c92b5fc9429367e3" bundle="hsvlib_bd1643f895d6" pythonfmu="0.7.0" dataRecipe="652c321de9bf1fc5a706380a4c26892909f30e8dad70ed16f077b7be6b934ee9"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -427,2392 +427,2152 @@
     <ScalarVariable name="p_e[84]" valueReference="123" description="Edge pressure at heating station aft_up_x5_e3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[85]" valueReference="124" description="Edge pressure at heating station aft_ramp_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[85]" valueReference="124" description="Edge pressure at heating station cowl_x0_e0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[86]" valueReference="125" description="Edge pressure at heating station aft_ramp_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[86]" valueReference="125" description="Edge pressure at heating station cowl_x0_e1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[87]" valueReference="126" description="Edge pressure at heating station aft_ramp_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[87]" valueReference="126" description="Edge pressure at heating station cowl_x0_e2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[88]" valueReference="127" description="Edge pressure at heating station aft_ramp_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[88]" valueReference="127" description="Edge pressure at heating station cowl_x0_e3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[89]" valueReference="128" description="Edge pressure at heating station aft_ramp_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[89]" valueReference="128" description="Edge pressure at heating station cowl_x1_e0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[90]" valueReference="129" description="Edge pressure at heating station aft_ramp_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[90]" valueReference="129" description="Edge pressure at heating station cowl_x1_e1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[91]" valueReference="130" description="Edge pressure at heating station aft_ramp_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[91]" valueReference="130" description="Edge pressure at heating station cowl_x1_e2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[92]" valueReference="131" description="Edge pressure at heating station aft_ramp_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[92]" valueReference="131" description="Edge pressure at heating station cowl_x1_e3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[93]" valueReference="132" description="Edge pressure at heating station aft_ramp_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[93]" valueReference="132" description="Edge pressure at heating station cowl_x2_e0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[94]" valueReference="133" description="Edge pressure at heating station aft_ramp_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[94]" valueReference="133" description="Edge pressure at heating station cowl_x2_e1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[95]" valueReference="134" description="Edge pressure at heating station aft_ramp_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[95]" valueReference="134" description="Edge pressure at heating station cowl_x2_e2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[96]" valueReference="135" description="Edge pressure at heating station aft_ramp_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[96]" valueReference="135" description="Edge pressure at heating station cowl_x2_e3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[97]" valueReference="136" description="Edge pressure at heating station aft_ramp_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[97]" valueReference="136" description="Edge pressure at heating station side_r_x0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[98]" valueReference="137" description="Edge pressure at heating station aft_ramp_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[98]" valueReference="137" description="Edge pressure at heating station side_r_x1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[99]" valueReference="138" description="Edge pressure at heating station aft_ramp_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[99]" valueReference="138" description="Edge pressure at heating station side_r_x2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[100]" valueReference="139" description="Edge pressure at heating station aft_ramp_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[100]" valueReference="139" description="Edge pressure at heating station side_r_x3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[101]" valueReference="140" description="Edge pressure at heating station aft_ramp_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[101]" valueReference="140" description="Edge pressure at heating station side_r_x4" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[102]" valueReference="141" description="Edge pressure at heating station aft_ramp_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[102]" valueReference="141" description="Edge pressure at heating station side_r_x5" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[103]" valueReference="142" description="Edge pressure at heating station aft_ramp_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[103]" valueReference="142" description="Edge pressure at heating station side_r_x6" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[104]" valueReference="143" description="Edge pressure at heating station aft_ramp_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[104]" valueReference="143" description="Edge pressure at heating station side_r_x7" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[105]" valueReference="144" description="Edge pressure at heating station cowl_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[105]" valueReference="144" description="Edge pressure at heating station engine_side_r_x0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[106]" valueReference="145" description="Edge pressure at heating station cowl_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[106]" valueReference="145" description="Edge pressure at heating station engine_side_r_x1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[107]" valueReference="146" description="Edge pressure at heating station cowl_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[107]" valueReference="146" description="Edge pressure at heating station side_l_x0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[108]" valueReference="147" description="Edge pressure at heating station cowl_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[108]" valueReference="147" description="Edge pressure at heating station side_l_x1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[109]" valueReference="148" description="Edge pressure at heating station cowl_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[109]" valueReference="148" description="Edge pressure at heating station side_l_x2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[110]" valueReference="149" description="Edge pressure at heating station cowl_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[110]" valueReference="149" description="Edge pressure at heating station side_l_x3" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[111]" valueReference="150" description="Edge pressure at heating station cowl_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[111]" valueReference="150" description="Edge pressure at heating station side_l_x4" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[112]" valueReference="151" description="Edge pressure at heating station cowl_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[112]" valueReference="151" description="Edge pressure at heating station side_l_x5" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[113]" valueReference="152" description="Edge pressure at heating station cowl_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[113]" valueReference="152" description="Edge pressure at heating station side_l_x6" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[114]" valueReference="153" description="Edge pressure at heating station cowl_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[114]" valueReference="153" description="Edge pressure at heating station side_l_x7" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[115]" valueReference="154" description="Edge pressure at heating station cowl_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[115]" valueReference="154" description="Edge pressure at heating station engine_side_l_x0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[116]" valueReference="155" description="Edge pressure at heating station cowl_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[116]" valueReference="155" description="Edge pressure at heating station engine_side_l_x1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[117]" valueReference="156" description="Edge pressure at heating station side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[117]" valueReference="156" description="Edge pressure at heating station elevon_l_le_s0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[118]" valueReference="157" description="Edge pressure at heating station side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[118]" valueReference="157" description="Edge pressure at heating station elevon_l_p_s0_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[119]" valueReference="158" description="Edge pressure at heating station side_r_x2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[119]" valueReference="158" description="Edge pressure at heating station elevon_l_p_s0_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[120]" valueReference="159" description="Edge pressure at heating station side_r_x3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[120]" valueReference="159" description="Edge pressure at heating station elevon_l_p_s0_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[121]" valueReference="160" description="Edge pressure at heating station side_r_x4" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[121]" valueReference="160" description="Edge pressure at heating station elevon_l_n_s0_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[122]" valueReference="161" description="Edge pressure at heating station side_r_x5" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[122]" valueReference="161" description="Edge pressure at heating station elevon_l_n_s0_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[123]" valueReference="162" description="Edge pressure at heating station side_r_x6" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[123]" valueReference="162" description="Edge pressure at heating station elevon_l_n_s0_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[124]" valueReference="163" description="Edge pressure at heating station side_r_x7" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[124]" valueReference="163" description="Edge pressure at heating station elevon_l_le_s1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[125]" valueReference="164" description="Edge pressure at heating station engine_side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[125]" valueReference="164" description="Edge pressure at heating station elevon_l_p_s1_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[126]" valueReference="165" description="Edge pressure at heating station engine_side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[126]" valueReference="165" description="Edge pressure at heating station elevon_l_p_s1_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[127]" valueReference="166" description="Edge pressure at heating station side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[127]" valueReference="166" description="Edge pressure at heating station elevon_l_p_s1_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[128]" valueReference="167" description="Edge pressure at heating station side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[128]" valueReference="167" description="Edge pressure at heating station elevon_l_n_s1_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[129]" valueReference="168" description="Edge pressure at heating station side_l_x2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[129]" valueReference="168" description="Edge pressure at heating station elevon_l_n_s1_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[130]" valueReference="169" description="Edge pressure at heating station side_l_x3" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[130]" valueReference="169" description="Edge pressure at heating station elevon_l_n_s1_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[131]" valueReference="170" description="Edge pressure at heating station side_l_x4" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[131]" valueReference="170" description="Edge pressure at heating station elevon_l_le_s2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[132]" valueReference="171" description="Edge pressure at heating station side_l_x5" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[132]" valueReference="171" description="Edge pressure at heating station elevon_l_p_s2_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[133]" valueReference="172" description="Edge pressure at heating station side_l_x6" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[133]" valueReference="172" description="Edge pressure at heating station elevon_l_p_s2_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[134]" valueReference="173" description="Edge pressure at heating station side_l_x7" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[134]" valueReference="173" description="Edge pressure at heating station elevon_l_p_s2_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[135]" valueReference="174" description="Edge pressure at heating station engine_side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[135]" valueReference="174" description="Edge pressure at heating station elevon_l_n_s2_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[136]" valueReference="175" description="Edge pressure at heating station engine_side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[136]" valueReference="175" description="Edge pressure at heating station elevon_l_n_s2_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[137]" valueReference="176" description="Edge pressure at heating station elevon_l_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[137]" valueReference="176" description="Edge pressure at heating station elevon_l_n_s2_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[138]" valueReference="177" description="Edge pressure at heating station elevon_l_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[138]" valueReference="177" description="Edge pressure at heating station elevon_r_le_s0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[139]" valueReference="178" description="Edge pressure at heating station elevon_l_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[139]" valueReference="178" description="Edge pressure at heating station elevon_r_p_s0_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[140]" valueReference="179" description="Edge pressure at heating station elevon_l_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[140]" valueReference="179" description="Edge pressure at heating station elevon_r_p_s0_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[141]" valueReference="180" description="Edge pressure at heating station elevon_l_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[141]" valueReference="180" description="Edge pressure at heating station elevon_r_p_s0_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[142]" valueReference="181" description="Edge pressure at heating station elevon_l_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[142]" valueReference="181" description="Edge pressure at heating station elevon_r_n_s0_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[143]" valueReference="182" description="Edge pressure at heating station elevon_l_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[143]" valueReference="182" description="Edge pressure at heating station elevon_r_n_s0_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[144]" valueReference="183" description="Edge pressure at heating station elevon_l_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[144]" valueReference="183" description="Edge pressure at heating station elevon_r_n_s0_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[145]" valueReference="184" description="Edge pressure at heating station elevon_l_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[145]" valueReference="184" description="Edge pressure at heating station elevon_r_le_s1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[146]" valueReference="185" description="Edge pressure at heating station elevon_l_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[146]" valueReference="185" description="Edge pressure at heating station elevon_r_p_s1_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[147]" valueReference="186" description="Edge pressure at heating station elevon_l_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[147]" valueReference="186" description="Edge pressure at heating station elevon_r_p_s1_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[148]" valueReference="187" description="Edge pressure at heating station elevon_l_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[148]" valueReference="187" description="Edge pressure at heating station elevon_r_p_s1_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[149]" valueReference="188" description="Edge pressure at heating station elevon_l_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[149]" valueReference="188" description="Edge pressure at heating station elevon_r_n_s1_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[150]" valueReference="189" description="Edge pressure at heating station elevon_l_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[150]" valueReference="189" description="Edge pressure at heating station elevon_r_n_s1_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[151]" valueReference="190" description="Edge pressure at heating station elevon_l_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[151]" valueReference="190" description="Edge pressure at heating station elevon_r_n_s1_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[152]" valueReference="191" description="Edge pressure at heating station elevon_l_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[152]" valueReference="191" description="Edge pressure at heating station elevon_r_le_s2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[153]" valueReference="192" description="Edge pressure at heating station elevon_l_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[153]" valueReference="192" description="Edge pressure at heating station elevon_r_p_s2_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[154]" valueReference="193" description="Edge pressure at heating station elevon_l_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[154]" valueReference="193" description="Edge pressure at heating station elevon_r_p_s2_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[155]" valueReference="194" description="Edge pressure at heating station elevon_l_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[155]" valueReference="194" description="Edge pressure at heating station elevon_r_p_s2_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[156]" valueReference="195" description="Edge pressure at heating station elevon_l_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[156]" valueReference="195" description="Edge pressure at heating station elevon_r_n_s2_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[157]" valueReference="196" description="Edge pressure at heating station elevon_l_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[157]" valueReference="196" description="Edge pressure at heating station elevon_r_n_s2_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[158]" valueReference="197" description="Edge pressure at heating station elevon_r_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[158]" valueReference="197" description="Edge pressure at heating station elevon_r_n_s2_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[159]" valueReference="198" description="Edge pressure at heating station elevon_r_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[159]" valueReference="198" description="Edge pressure at heating station rudder_l_le_s0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[160]" valueReference="199" description="Edge pressure at heating station elevon_r_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[160]" valueReference="199" description="Edge pressure at heating station rudder_l_p_s0_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[161]" valueReference="200" description="Edge pressure at heating station elevon_r_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[161]" valueReference="200" description="Edge pressure at heating station rudder_l_p_s0_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[162]" valueReference="201" description="Edge pressure at heating station elevon_r_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[162]" valueReference="201" description="Edge pressure at heating station rudder_l_p_s0_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[163]" valueReference="202" description="Edge pressure at heating station elevon_r_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[163]" valueReference="202" description="Edge pressure at heating station rudder_l_n_s0_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[164]" valueReference="203" description="Edge pressure at heating station elevon_r_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[164]" valueReference="203" description="Edge pressure at heating station rudder_l_n_s0_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[165]" valueReference="204" description="Edge pressure at heating station elevon_r_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[165]" valueReference="204" description="Edge pressure at heating station rudder_l_n_s0_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[166]" valueReference="205" description="Edge pressure at heating station elevon_r_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[166]" valueReference="205" description="Edge pressure at heating station rudder_l_le_s1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[167]" valueReference="206" description="Edge pressure at heating station elevon_r_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[167]" valueReference="206" description="Edge pressure at heating station rudder_l_p_s1_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[168]" valueReference="207" description="Edge pressure at heating station elevon_r_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[168]" valueReference="207" description="Edge pressure at heating station rudder_l_p_s1_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[169]" valueReference="208" description="Edge pressure at heating station elevon_r_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[169]" valueReference="208" description="Edge pressure at heating station rudder_l_p_s1_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[170]" valueReference="209" description="Edge pressure at heating station elevon_r_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[170]" valueReference="209" description="Edge pressure at heating station rudder_l_n_s1_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[171]" valueReference="210" description="Edge pressure at heating station elevon_r_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[171]" valueReference="210" description="Edge pressure at heating station rudder_l_n_s1_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[172]" valueReference="211" description="Edge pressure at heating station elevon_r_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[172]" valueReference="211" description="Edge pressure at heating station rudder_l_n_s1_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[173]" valueReference="212" description="Edge pressure at heating station elevon_r_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[173]" valueReference="212" description="Edge pressure at heating station rudder_l_le_s2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[174]" valueReference="213" description="Edge pressure at heating station elevon_r_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[174]" valueReference="213" description="Edge pressure at heating station rudder_l_p_s2_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[175]" valueReference="214" description="Edge pressure at heating station elevon_r_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[175]" valueReference="214" description="Edge pressure at heating station rudder_l_p_s2_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[176]" valueReference="215" description="Edge pressure at heating station elevon_r_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[176]" valueReference="215" description="Edge pressure at heating station rudder_l_p_s2_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[177]" valueReference="216" description="Edge pressure at heating station elevon_r_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[177]" valueReference="216" description="Edge pressure at heating station rudder_l_n_s2_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[178]" valueReference="217" description="Edge pressure at heating station elevon_r_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[178]" valueReference="217" description="Edge pressure at heating station rudder_l_n_s2_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[179]" valueReference="218" description="Edge pressure at heating station rudder_l_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[179]" valueReference="218" description="Edge pressure at heating station rudder_l_n_s2_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[180]" valueReference="219" description="Edge pressure at heating station rudder_l_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[180]" valueReference="219" description="Edge pressure at heating station rudder_r_le_s0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[181]" valueReference="220" description="Edge pressure at heating station rudder_l_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[181]" valueReference="220" description="Edge pressure at heating station rudder_r_p_s0_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[182]" valueReference="221" description="Edge pressure at heating station rudder_l_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[182]" valueReference="221" description="Edge pressure at heating station rudder_r_p_s0_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[183]" valueReference="222" description="Edge pressure at heating station rudder_l_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[183]" valueReference="222" description="Edge pressure at heating station rudder_r_p_s0_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[184]" valueReference="223" description="Edge pressure at heating station rudder_l_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[184]" valueReference="223" description="Edge pressure at heating station rudder_r_n_s0_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[185]" valueReference="224" description="Edge pressure at heating station rudder_l_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[185]" valueReference="224" description="Edge pressure at heating station rudder_r_n_s0_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[186]" valueReference="225" description="Edge pressure at heating station rudder_l_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[186]" valueReference="225" description="Edge pressure at heating station rudder_r_n_s0_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[187]" valueReference="226" description="Edge pressure at heating station rudder_l_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[187]" valueReference="226" description="Edge pressure at heating station rudder_r_le_s1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[188]" valueReference="227" description="Edge pressure at heating station rudder_l_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[188]" valueReference="227" description="Edge pressure at heating station rudder_r_p_s1_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[189]" valueReference="228" description="Edge pressure at heating station rudder_l_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[189]" valueReference="228" description="Edge pressure at heating station rudder_r_p_s1_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[190]" valueReference="229" description="Edge pressure at heating station rudder_l_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[190]" valueReference="229" description="Edge pressure at heating station rudder_r_p_s1_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[191]" valueReference="230" description="Edge pressure at heating station rudder_l_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[191]" valueReference="230" description="Edge pressure at heating station rudder_r_n_s1_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[192]" valueReference="231" description="Edge pressure at heating station rudder_l_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[192]" valueReference="231" description="Edge pressure at heating station rudder_r_n_s1_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[193]" valueReference="232" description="Edge pressure at heating station rudder_l_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[193]" valueReference="232" description="Edge pressure at heating station rudder_r_n_s1_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[194]" valueReference="233" description="Edge pressure at heating station rudder_l_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[194]" valueReference="233" description="Edge pressure at heating station rudder_r_le_s2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[195]" valueReference="234" description="Edge pressure at heating station rudder_l_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[195]" valueReference="234" description="Edge pressure at heating station rudder_r_p_s2_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[196]" valueReference="235" description="Edge pressure at heating station rudder_l_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[196]" valueReference="235" description="Edge pressure at heating station rudder_r_p_s2_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[197]" valueReference="236" description="Edge pressure at heating station rudder_l_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[197]" valueReference="236" description="Edge pressure at heating station rudder_r_p_s2_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[198]" valueReference="237" description="Edge pressure at heating station rudder_l_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[198]" valueReference="237" description="Edge pressure at heating station rudder_r_n_s2_c0" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[199]" valueReference="238" description="Edge pressure at heating station rudder_l_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[199]" valueReference="238" description="Edge pressure at heating station rudder_r_n_s2_c1" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[200]" valueReference="239" description="Edge pressure at heating station rudder_r_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="p_e[200]" valueReference="239" description="Edge pressure at heating station rudder_r_n_s2_c2" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_e[201]" valueReference="240" description="Edge pressure at heating station rudder_r_p_s0_c0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[202]" valueReference="241" description="Edge pressure at heating station rudder_r_p_s0_c1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[203]" valueReference="242" description="Edge pressure at heating station rudder_r_p_s0_c2" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[204]" valueReference="243" description="Edge pressure at heating station rudder_r_n_s0_c0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[205]" valueReference="244" description="Edge pressure at heating station rudder_r_n_s0_c1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[206]" valueReference="245" description="Edge pressure at heating station rudder_r_n_s0_c2" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[207]" valueReference="246" description="Edge pressure at heating station rudder_r_le_s1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[208]" valueReference="247" description="Edge pressure at heating station rudder_r_p_s1_c0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[209]" valueReference="248" description="Edge pressure at heating station rudder_r_p_s1_c1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[210]" valueReference="249" description="Edge pressure at heating station rudder_r_p_s1_c2" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[211]" valueReference="250" description="Edge pressure at heating station rudder_r_n_s1_c0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[212]" valueReference="251" description="Edge pressure at heating station rudder_r_n_s1_c1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[213]" valueReference="252" description="Edge pressure at heating station rudder_r_n_s1_c2" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[214]" valueReference="253" description="Edge pressure at heating station rudder_r_le_s2" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[215]" valueReference="254" description="Edge pressure at heating station rudder_r_p_s2_c0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[216]" valueReference="255" description="Edge pressure at heating station rudder_r_p_s2_c1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[217]" valueReference="256" description="Edge pressure at heating station rudder_r_p_s2_c2" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[218]" valueReference="257" description="Edge pressure at heating station rudder_r_n_s2_c0" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[219]" valueReference="258" description="Edge pressure at heating station rudder_r_n_s2_c1" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="p_e[220]" valueReference="259" description="Edge pressure at heating station rudder_r_n_s2_c2" causality="output" variability="continuous">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[1]" valueReference="260" description="Edge temperature at heating station nose_le_e0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[2]" valueReference="261" description="Edge temperature at heating station nose_le_e1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[3]" valueReference="262" description="Edge temperature at heating station nose_le_e2" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[4]" valueReference="263" description="Edge temperature at heating station nose_le_e3" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[5]" valueReference="264" description="Edge temperature at heating station fore_up_x0_e0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[6]" valueReference="265" description="Edge temperature at heating station fore_up_x0_e1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[7]" valueReference="266" description="Edge temperature at heating station fore_up_x0_e2" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[8]" valueReference="267" description="Edge temperature at heating station fore_up_x0_e3" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[9]" valueReference="268" description="Edge temperature at heating station fore_up_x1_e0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[10]" valueReference="269" description="Edge temperature at heating station fore_up_x1_e1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[11]" valueReference="270" description="Edge temperature at heating station fore_up_x1_e2" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[12]" valueReference="271" description="Edge temperature at heating station fore_up_x1_e3" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[13]" valueReference="272" description="Edge temperature at heating station fore_up_x2_e0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[14]" valueReference="273" description="Edge temperature at heating station fore_up_x2_e1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[15]" valueReference="274" description="Edge temperature at heating station fore_up_x2_e2" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[16]" valueReference="275" description="Edge temperature at heating station fore_up_x2_e3" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[17]" valueReference="276" description="Edge temperature at heating station fore_up_x3_e0" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[18]" valueReference="277" description="Edge temperature at heating station fore_up_x3_e1" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[19]" valueReference="278" description="Edge temperature at heating station fore_up_x3_e2" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[20]" valueReference="279" description="Edge temperature at heating station fore_up_x3_e3" causality="output" variability="continuous">
-      <Real unit="K"/>
-    </ScalarVariable>
-    <ScalarVariable name="T_e[21]" valueReference="280" description="Edge temperature at heating station fore_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[1]" valueReference="240" description="Edge temperature at heating station nose_le_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[22]" valueReference="281" description="Edge temperature at heating station fore_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[2]" valueReference="241" description="Edge temperature at heating station nose_le_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[23]" valueReference="282" description="Edge temperature at heating station fore_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[3]" valueReference="242" description="Edge temperature at heating station nose_le_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[24]" valueReference="283" description="Edge temperature at heating station fore_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[4]" valueReference="243" description="Edge temperature at heating station nose_le_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[25]" valueReference="284" description="Edge temperature at heating station fore_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[5]" valueReference="244" description="Edge temperature at heating station fore_up_x0_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[26]" valueReference="285" description="Edge temperature at heating station fore_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[6]" valueReference="245" description="Edge temperature at heating station fore_up_x0_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[27]" valueReference="286" description="Edge temperature at heating station fore_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[7]" valueReference="246" description="Edge temperature at heating station fore_up_x0_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[28]" valueReference="287" description="Edge temperature at heating station fore_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[8]" valueReference="247" description="Edge temperature at heating station fore_up_x0_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[29]" valueReference="288" description="Edge temperature at heating station fore_up_x6_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[9]" valueReference="248" description="Edge temperature at heating station fore_up_x1_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[30]" valueReference="289" description="Edge temperature at heating station fore_up_x6_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[10]" valueReference="249" description="Edge temperature at heating station fore_up_x1_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[31]" valueReference="290" description="Edge temperature at heating station fore_up_x6_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[11]" valueReference="250" description="Edge temperature at heating station fore_up_x1_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[32]" valueReference="291" description="Edge temperature at heating station fore_up_x6_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[12]" valueReference="251" description="Edge temperature at heating station fore_up_x1_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[33]" valueReference="292" description="Edge temperature at heating station fore_up_x7_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[13]" valueReference="252" description="Edge temperature at heating station fore_up_x2_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[34]" valueReference="293" description="Edge temperature at heating station fore_up_x7_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[14]" valueReference="253" description="Edge temperature at heating station fore_up_x2_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[35]" valueReference="294" description="Edge temperature at heating station fore_up_x7_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[15]" valueReference="254" description="Edge temperature at heating station fore_up_x2_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[36]" valueReference="295" description="Edge temperature at heating station fore_up_x7_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[16]" valueReference="255" description="Edge temperature at heating station fore_up_x2_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[37]" valueReference="296" description="Edge temperature at heating station fore_lo_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[17]" valueReference="256" description="Edge temperature at heating station fore_up_x3_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[38]" valueReference="297" description="Edge temperature at heating station fore_lo_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[18]" valueReference="257" description="Edge temperature at heating station fore_up_x3_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[39]" valueReference="298" description="Edge temperature at heating station fore_lo_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[19]" valueReference="258" description="Edge temperature at heating station fore_up_x3_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[40]" valueReference="299" description="Edge temperature at heating station fore_lo_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[20]" valueReference="259" description="Edge temperature at heating station fore_up_x3_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[41]" valueReference="300" description="Edge temperature at heating station fore_lo_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[21]" valueReference="260" description="Edge temperature at heating station fore_up_x4_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[42]" valueReference="301" description="Edge temperature at heating station fore_lo_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[22]" valueReference="261" description="Edge temperature at heating station fore_up_x4_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[43]" valueReference="302" description="Edge temperature at heating station fore_lo_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[23]" valueReference="262" description="Edge temperature at heating station fore_up_x4_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[44]" valueReference="303" description="Edge temperature at heating station fore_lo_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[24]" valueReference="263" description="Edge temperature at heating station fore_up_x4_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[45]" valueReference="304" description="Edge temperature at heating station fore_lo_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[25]" valueReference="264" description="Edge temperature at heating station fore_up_x5_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[46]" valueReference="305" description="Edge temperature at heating station fore_lo_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[26]" valueReference="265" description="Edge temperature at heating station fore_up_x5_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[47]" valueReference="306" description="Edge temperature at heating station fore_lo_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[27]" valueReference="266" description="Edge temperature at heating station fore_up_x5_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[48]" valueReference="307" description="Edge temperature at heating station fore_lo_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[28]" valueReference="267" description="Edge temperature at heating station fore_up_x5_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[49]" valueReference="308" description="Edge temperature at heating station fore_lo_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[29]" valueReference="268" description="Edge temperature at heating station fore_up_x6_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[50]" valueReference="309" description="Edge temperature at heating station fore_lo_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[30]" valueReference="269" description="Edge temperature at heating station fore_up_x6_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[51]" valueReference="310" description="Edge temperature at heating station fore_lo_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[31]" valueReference="270" description="Edge temperature at heating station fore_up_x6_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[52]" valueReference="311" description="Edge temperature at heating station fore_lo_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[32]" valueReference="271" description="Edge temperature at heating station fore_up_x6_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[53]" valueReference="312" description="Edge temperature at heating station fore_lo_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[33]" valueReference="272" description="Edge temperature at heating station fore_up_x7_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[54]" valueReference="313" description="Edge temperature at heating station fore_lo_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[34]" valueReference="273" description="Edge temperature at heating station fore_up_x7_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[55]" valueReference="314" description="Edge temperature at heating station fore_lo_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[35]" valueReference="274" description="Edge temperature at heating station fore_up_x7_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[56]" valueReference="315" description="Edge temperature at heating station fore_lo_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[36]" valueReference="275" description="Edge temperature at heating station fore_up_x7_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[57]" valueReference="316" description="Edge temperature at heating station fore_lo_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[37]" valueReference="276" description="Edge temperature at heating station fore_lo_x0_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[58]" valueReference="317" description="Edge temperature at heating station fore_lo_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[38]" valueReference="277" description="Edge temperature at heating station fore_lo_x0_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[59]" valueReference="318" description="Edge temperature at heating station fore_lo_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[39]" valueReference="278" description="Edge temperature at heating station fore_lo_x0_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[60]" valueReference="319" description="Edge temperature at heating station fore_lo_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[40]" valueReference="279" description="Edge temperature at heating station fore_lo_x0_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[61]" valueReference="320" description="Edge temperature at heating station aft_up_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[41]" valueReference="280" description="Edge temperature at heating station fore_lo_x1_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[62]" valueReference="321" description="Edge temperature at heating station aft_up_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[42]" valueReference="281" description="Edge temperature at heating station fore_lo_x1_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[63]" valueReference="322" description="Edge temperature at heating station aft_up_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[43]" valueReference="282" description="Edge temperature at heating station fore_lo_x1_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[64]" valueReference="323" description="Edge temperature at heating station aft_up_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[44]" valueReference="283" description="Edge temperature at heating station fore_lo_x1_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[65]" valueReference="324" description="Edge temperature at heating station aft_up_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[45]" valueReference="284" description="Edge temperature at heating station fore_lo_x2_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[66]" valueReference="325" description="Edge temperature at heating station aft_up_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[46]" valueReference="285" description="Edge temperature at heating station fore_lo_x2_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[67]" valueReference="326" description="Edge temperature at heating station aft_up_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[47]" valueReference="286" description="Edge temperature at heating station fore_lo_x2_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[68]" valueReference="327" description="Edge temperature at heating station aft_up_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[48]" valueReference="287" description="Edge temperature at heating station fore_lo_x2_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[69]" valueReference="328" description="Edge temperature at heating station aft_up_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[49]" valueReference="288" description="Edge temperature at heating station fore_lo_x3_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[70]" valueReference="329" description="Edge temperature at heating station aft_up_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[50]" valueReference="289" description="Edge temperature at heating station fore_lo_x3_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[71]" valueReference="330" description="Edge temperature at heating station aft_up_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[51]" valueReference="290" description="Edge temperature at heating station fore_lo_x3_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[72]" valueReference="331" description="Edge temperature at heating station aft_up_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[52]" valueReference="291" description="Edge temperature at heating station fore_lo_x3_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[73]" valueReference="332" description="Edge temperature at heating station aft_up_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[53]" valueReference="292" description="Edge temperature at heating station fore_lo_x4_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[74]" valueReference="333" description="Edge temperature at heating station aft_up_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[54]" valueReference="293" description="Edge temperature at heating station fore_lo_x4_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[75]" valueReference="334" description="Edge temperature at heating station aft_up_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[55]" valueReference="294" description="Edge temperature at heating station fore_lo_x4_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[76]" valueReference="335" description="Edge temperature at heating station aft_up_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[56]" valueReference="295" description="Edge temperature at heating station fore_lo_x4_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[77]" valueReference="336" description="Edge temperature at heating station aft_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[57]" valueReference="296" description="Edge temperature at heating station fore_lo_x5_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[78]" valueReference="337" description="Edge temperature at heating station aft_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[58]" valueReference="297" description="Edge temperature at heating station fore_lo_x5_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[79]" valueReference="338" description="Edge temperature at heating station aft_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[59]" valueReference="298" description="Edge temperature at heating station fore_lo_x5_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[80]" valueReference="339" description="Edge temperature at heating station aft_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[60]" valueReference="299" description="Edge temperature at heating station fore_lo_x5_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[81]" valueReference="340" description="Edge temperature at heating station aft_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[61]" valueReference="300" description="Edge temperature at heating station aft_up_x0_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[82]" valueReference="341" description="Edge temperature at heating station aft_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[62]" valueReference="301" description="Edge temperature at heating station aft_up_x0_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[83]" valueReference="342" description="Edge temperature at heating station aft_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[63]" valueReference="302" description="Edge temperature at heating station aft_up_x0_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[84]" valueReference="343" description="Edge temperature at heating station aft_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[64]" valueReference="303" description="Edge temperature at heating station aft_up_x0_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[85]" valueReference="344" description="Edge temperature at heating station aft_ramp_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[65]" valueReference="304" description="Edge temperature at heating station aft_up_x1_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[86]" valueReference="345" description="Edge temperature at heating station aft_ramp_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[66]" valueReference="305" description="Edge temperature at heating station aft_up_x1_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[87]" valueReference="346" description="Edge temperature at heating station aft_ramp_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[67]" valueReference="306" description="Edge temperature at heating station aft_up_x1_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[88]" valueReference="347" description="Edge temperature at heating station aft_ramp_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[68]" valueReference="307" description="Edge temperature at heating station aft_up_x1_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[89]" valueReference="348" description="Edge temperature at heating station aft_ramp_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[69]" valueReference="308" description="Edge temperature at heating station aft_up_x2_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[90]" valueReference="349" description="Edge temperature at heating station aft_ramp_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[70]" valueReference="309" description="Edge temperature at heating station aft_up_x2_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[91]" valueReference="350" description="Edge temperature at heating station aft_ramp_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[71]" valueReference="310" description="Edge temperature at heating station aft_up_x2_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[92]" valueReference="351" description="Edge temperature at heating station aft_ramp_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[72]" valueReference="311" description="Edge temperature at heating station aft_up_x2_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[93]" valueReference="352" description="Edge temperature at heating station aft_ramp_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[73]" valueReference="312" description="Edge temperature at heating station aft_up_x3_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[94]" valueReference="353" description="Edge temperature at heating station aft_ramp_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[74]" valueReference="313" description="Edge temperature at heating station aft_up_x3_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[95]" valueReference="354" description="Edge temperature at heating station aft_ramp_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[75]" valueReference="314" description="Edge temperature at heating station aft_up_x3_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[96]" valueReference="355" description="Edge temperature at heating station aft_ramp_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[76]" valueReference="315" description="Edge temperature at heating station aft_up_x3_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[97]" valueReference="356" description="Edge temperature at heating station aft_ramp_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[77]" valueReference="316" description="Edge temperature at heating station aft_up_x4_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[98]" valueReference="357" description="Edge temperature at heating station aft_ramp_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[78]" valueReference="317" description="Edge temperature at heating station aft_up_x4_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[99]" valueReference="358" description="Edge temperature at heating station aft_ramp_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[79]" valueReference="318" description="Edge temperature at heating station aft_up_x4_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[100]" valueReference="359" description="Edge temperature at heating station aft_ramp_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[80]" valueReference="319" description="Edge temperature at heating station aft_up_x4_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[101]" valueReference="360" description="Edge temperature at heating station aft_ramp_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[81]" valueReference="320" description="Edge temperature at heating station aft_up_x5_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[102]" valueReference="361" description="Edge temperature at heating station aft_ramp_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[82]" valueReference="321" description="Edge temperature at heating station aft_up_x5_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[103]" valueReference="362" description="Edge temperature at heating station aft_ramp_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[83]" valueReference="322" description="Edge temperature at heating station aft_up_x5_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[104]" valueReference="363" description="Edge temperature at heating station aft_ramp_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[84]" valueReference="323" description="Edge temperature at heating station aft_up_x5_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[105]" valueReference="364" description="Edge temperature at heating station cowl_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[85]" valueReference="324" description="Edge temperature at heating station cowl_x0_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[106]" valueReference="365" description="Edge temperature at heating station cowl_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[86]" valueReference="325" description="Edge temperature at heating station cowl_x0_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[107]" valueReference="366" description="Edge temperature at heating station cowl_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[87]" valueReference="326" description="Edge temperature at heating station cowl_x0_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[108]" valueReference="367" description="Edge temperature at heating station cowl_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[88]" valueReference="327" description="Edge temperature at heating station cowl_x0_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[109]" valueReference="368" description="Edge temperature at heating station cowl_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[89]" valueReference="328" description="Edge temperature at heating station cowl_x1_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[110]" valueReference="369" description="Edge temperature at heating station cowl_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[90]" valueReference="329" description="Edge temperature at heating station cowl_x1_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[111]" valueReference="370" description="Edge temperature at heating station cowl_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[91]" valueReference="330" description="Edge temperature at heating station cowl_x1_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[112]" valueReference="371" description="Edge temperature at heating station cowl_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[92]" valueReference="331" description="Edge temperature at heating station cowl_x1_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[113]" valueReference="372" description="Edge temperature at heating station cowl_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[93]" valueReference="332" description="Edge temperature at heating station cowl_x2_e0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[114]" valueReference="373" description="Edge temperature at heating station cowl_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[94]" valueReference="333" description="Edge temperature at heating station cowl_x2_e1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[115]" valueReference="374" description="Edge temperature at heating station cowl_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[95]" valueReference="334" description="Edge temperature at heating station cowl_x2_e2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[116]" valueReference="375" description="Edge temperature at heating station cowl_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[96]" valueReference="335" description="Edge temperature at heating station cowl_x2_e3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[117]" valueReference="376" description="Edge temperature at heating station side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[97]" valueReference="336" description="Edge temperature at heating station side_r_x0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[118]" valueReference="377" description="Edge temperature at heating station side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[98]" valueReference="337" description="Edge temperature at heating station side_r_x1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[119]" valueReference="378" description="Edge temperature at heating station side_r_x2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[99]" valueReference="338" description="Edge temperature at heating station side_r_x2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[120]" valueReference="379" description="Edge temperature at heating station side_r_x3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[100]" valueReference="339" description="Edge temperature at heating station side_r_x3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[121]" valueReference="380" description="Edge temperature at heating station side_r_x4" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[101]" valueReference="340" description="Edge temperature at heating station side_r_x4" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[122]" valueReference="381" description="Edge temperature at heating station side_r_x5" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[102]" valueReference="341" description="Edge temperature at heating station side_r_x5" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[123]" valueReference="382" description="Edge temperature at heating station side_r_x6" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[103]" valueReference="342" description="Edge temperature at heating station side_r_x6" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[124]" valueReference="383" description="Edge temperature at heating station side_r_x7" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[104]" valueReference="343" description="Edge temperature at heating station side_r_x7" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[125]" valueReference="384" description="Edge temperature at heating station engine_side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[105]" valueReference="344" description="Edge temperature at heating station engine_side_r_x0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[126]" valueReference="385" description="Edge temperature at heating station engine_side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[106]" valueReference="345" description="Edge temperature at heating station engine_side_r_x1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[127]" valueReference="386" description="Edge temperature at heating station side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[107]" valueReference="346" description="Edge temperature at heating station side_l_x0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[128]" valueReference="387" description="Edge temperature at heating station side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[108]" valueReference="347" description="Edge temperature at heating station side_l_x1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[129]" valueReference="388" description="Edge temperature at heating station side_l_x2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[109]" valueReference="348" description="Edge temperature at heating station side_l_x2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[130]" valueReference="389" description="Edge temperature at heating station side_l_x3" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[110]" valueReference="349" description="Edge temperature at heating station side_l_x3" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[131]" valueReference="390" description="Edge temperature at heating station side_l_x4" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[111]" valueReference="350" description="Edge temperature at heating station side_l_x4" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[132]" valueReference="391" description="Edge temperature at heating station side_l_x5" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[112]" valueReference="351" description="Edge temperature at heating station side_l_x5" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[133]" valueReference="392" description="Edge temperature at heating station side_l_x6" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[113]" valueReference="352" description="Edge temperature at heating station side_l_x6" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[134]" valueReference="393" description="Edge temperature at heating station side_l_x7" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[114]" valueReference="353" description="Edge temperature at heating station side_l_x7" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[135]" valueReference="394" description="Edge temperature at heating station engine_side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[115]" valueReference="354" description="Edge temperature at heating station engine_side_l_x0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[136]" valueReference="395" description="Edge temperature at heating station engine_side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[116]" valueReference="355" description="Edge temperature at heating station engine_side_l_x1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[137]" valueReference="396" description="Edge temperature at heating station elevon_l_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[117]" valueReference="356" description="Edge temperature at heating station elevon_l_le_s0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[138]" valueReference="397" description="Edge temperature at heating station elevon_l_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[118]" valueReference="357" description="Edge temperature at heating station elevon_l_p_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[139]" valueReference="398" description="Edge temperature at heating station elevon_l_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[119]" valueReference="358" description="Edge temperature at heating station elevon_l_p_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[140]" valueReference="399" description="Edge temperature at heating station elevon_l_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[120]" valueReference="359" description="Edge temperature at heating station elevon_l_p_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[141]" valueReference="400" description="Edge temperature at heating station elevon_l_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[121]" valueReference="360" description="Edge temperature at heating station elevon_l_n_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[142]" valueReference="401" description="Edge temperature at heating station elevon_l_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[122]" valueReference="361" description="Edge temperature at heating station elevon_l_n_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[143]" valueReference="402" description="Edge temperature at heating station elevon_l_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[123]" valueReference="362" description="Edge temperature at heating station elevon_l_n_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[144]" valueReference="403" description="Edge temperature at heating station elevon_l_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[124]" valueReference="363" description="Edge temperature at heating station elevon_l_le_s1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[145]" valueReference="404" description="Edge temperature at heating station elevon_l_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[125]" valueReference="364" description="Edge temperature at heating station elevon_l_p_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[146]" valueReference="405" description="Edge temperature at heating station elevon_l_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[126]" valueReference="365" description="Edge temperature at heating station elevon_l_p_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[147]" valueReference="406" description="Edge temperature at heating station elevon_l_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[127]" valueReference="366" description="Edge temperature at heating station elevon_l_p_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[148]" valueReference="407" description="Edge temperature at heating station elevon_l_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[128]" valueReference="367" description="Edge temperature at heating station elevon_l_n_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[149]" valueReference="408" description="Edge temperature at heating station elevon_l_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[129]" valueReference="368" description="Edge temperature at heating station elevon_l_n_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[150]" valueReference="409" description="Edge temperature at heating station elevon_l_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[130]" valueReference="369" description="Edge temperature at heating station elevon_l_n_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[151]" valueReference="410" description="Edge temperature at heating station elevon_l_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[131]" valueReference="370" description="Edge temperature at heating station elevon_l_le_s2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[152]" valueReference="411" description="Edge temperature at heating station elevon_l_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[132]" valueReference="371" description="Edge temperature at heating station elevon_l_p_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[153]" valueReference="412" description="Edge temperature at heating station elevon_l_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[133]" valueReference="372" description="Edge temperature at heating station elevon_l_p_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[154]" valueReference="413" description="Edge temperature at heating station elevon_l_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[134]" valueReference="373" description="Edge temperature at heating station elevon_l_p_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[155]" valueReference="414" description="Edge temperature at heating station elevon_l_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[135]" valueReference="374" description="Edge temperature at heating station elevon_l_n_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[156]" valueReference="415" description="Edge temperature at heating station elevon_l_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[136]" valueReference="375" description="Edge temperature at heating station elevon_l_n_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[157]" valueReference="416" description="Edge temperature at heating station elevon_l_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[137]" valueReference="376" description="Edge temperature at heating station elevon_l_n_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[158]" valueReference="417" description="Edge temperature at heating station elevon_r_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[138]" valueReference="377" description="Edge temperature at heating station elevon_r_le_s0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[159]" valueReference="418" description="Edge temperature at heating station elevon_r_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[139]" valueReference="378" description="Edge temperature at heating station elevon_r_p_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[160]" valueReference="419" description="Edge temperature at heating station elevon_r_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[140]" valueReference="379" description="Edge temperature at heating station elevon_r_p_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[161]" valueReference="420" description="Edge temperature at heating station elevon_r_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[141]" valueReference="380" description="Edge temperature at heating station elevon_r_p_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[162]" valueReference="421" description="Edge temperature at heating station elevon_r_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[142]" valueReference="381" description="Edge temperature at heating station elevon_r_n_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[163]" valueReference="422" description="Edge temperature at heating station elevon_r_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[143]" valueReference="382" description="Edge temperature at heating station elevon_r_n_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[164]" valueReference="423" description="Edge temperature at heating station elevon_r_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[144]" valueReference="383" description="Edge temperature at heating station elevon_r_n_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[165]" valueReference="424" description="Edge temperature at heating station elevon_r_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[145]" valueReference="384" description="Edge temperature at heating station elevon_r_le_s1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[166]" valueReference="425" description="Edge temperature at heating station elevon_r_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[146]" valueReference="385" description="Edge temperature at heating station elevon_r_p_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[167]" valueReference="426" description="Edge temperature at heating station elevon_r_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[147]" valueReference="386" description="Edge temperature at heating station elevon_r_p_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[168]" valueReference="427" description="Edge temperature at heating station elevon_r_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[148]" valueReference="387" description="Edge temperature at heating station elevon_r_p_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[169]" valueReference="428" description="Edge temperature at heating station elevon_r_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[149]" valueReference="388" description="Edge temperature at heating station elevon_r_n_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[170]" valueReference="429" description="Edge temperature at heating station elevon_r_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[150]" valueReference="389" description="Edge temperature at heating station elevon_r_n_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[171]" valueReference="430" description="Edge temperature at heating station elevon_r_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[151]" valueReference="390" description="Edge temperature at heating station elevon_r_n_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[172]" valueReference="431" description="Edge temperature at heating station elevon_r_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[152]" valueReference="391" description="Edge temperature at heating station elevon_r_le_s2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[173]" valueReference="432" description="Edge temperature at heating station elevon_r_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[153]" valueReference="392" description="Edge temperature at heating station elevon_r_p_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[174]" valueReference="433" description="Edge temperature at heating station elevon_r_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[154]" valueReference="393" description="Edge temperature at heating station elevon_r_p_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[175]" valueReference="434" description="Edge temperature at heating station elevon_r_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[155]" valueReference="394" description="Edge temperature at heating station elevon_r_p_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[176]" valueReference="435" description="Edge temperature at heating station elevon_r_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[156]" valueReference="395" description="Edge temperature at heating station elevon_r_n_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[177]" valueReference="436" description="Edge temperature at heating station elevon_r_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[157]" valueReference="396" description="Edge temperature at heating station elevon_r_n_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[178]" valueReference="437" description="Edge temperature at heating station elevon_r_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[158]" valueReference="397" description="Edge temperature at heating station elevon_r_n_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[179]" valueReference="438" description="Edge temperature at heating station rudder_l_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[159]" valueReference="398" description="Edge temperature at heating station rudder_l_le_s0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[180]" valueReference="439" description="Edge temperature at heating station rudder_l_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[160]" valueReference="399" description="Edge temperature at heating station rudder_l_p_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[181]" valueReference="440" description="Edge temperature at heating station rudder_l_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[161]" valueReference="400" description="Edge temperature at heating station rudder_l_p_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[182]" valueReference="441" description="Edge temperature at heating station rudder_l_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[162]" valueReference="401" description="Edge temperature at heating station rudder_l_p_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[183]" valueReference="442" description="Edge temperature at heating station rudder_l_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[163]" valueReference="402" description="Edge temperature at heating station rudder_l_n_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[184]" valueReference="443" description="Edge temperature at heating station rudder_l_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[164]" valueReference="403" description="Edge temperature at heating station rudder_l_n_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[185]" valueReference="444" description="Edge temperature at heating station rudder_l_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[165]" valueReference="404" description="Edge temperature at heating station rudder_l_n_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[186]" valueReference="445" description="Edge temperature at heating station rudder_l_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[166]" valueReference="405" description="Edge temperature at heating station rudder_l_le_s1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[187]" valueReference="446" description="Edge temperature at heating station rudder_l_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[167]" valueReference="406" description="Edge temperature at heating station rudder_l_p_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[188]" valueReference="447" description="Edge temperature at heating station rudder_l_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[168]" valueReference="407" description="Edge temperature at heating station rudder_l_p_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[189]" valueReference="448" description="Edge temperature at heating station rudder_l_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[169]" valueReference="408" description="Edge temperature at heating station rudder_l_p_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[190]" valueReference="449" description="Edge temperature at heating station rudder_l_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[170]" valueReference="409" description="Edge temperature at heating station rudder_l_n_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[191]" valueReference="450" description="Edge temperature at heating station rudder_l_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[171]" valueReference="410" description="Edge temperature at heating station rudder_l_n_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[192]" valueReference="451" description="Edge temperature at heating station rudder_l_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[172]" valueReference="411" description="Edge temperature at heating station rudder_l_n_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[193]" valueReference="452" description="Edge temperature at heating station rudder_l_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[173]" valueReference="412" description="Edge temperature at heating station rudder_l_le_s2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[194]" valueReference="453" description="Edge temperature at heating station rudder_l_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[174]" valueReference="413" description="Edge temperature at heating station rudder_l_p_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[195]" valueReference="454" description="Edge temperature at heating station rudder_l_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[175]" valueReference="414" description="Edge temperature at heating station rudder_l_p_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[196]" valueReference="455" description="Edge temperature at heating station rudder_l_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[176]" valueReference="415" description="Edge temperature at heating station rudder_l_p_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[197]" valueReference="456" description="Edge temperature at heating station rudder_l_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[177]" valueReference="416" description="Edge temperature at heating station rudder_l_n_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[198]" valueReference="457" description="Edge temperature at heating station rudder_l_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[178]" valueReference="417" description="Edge temperature at heating station rudder_l_n_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[199]" valueReference="458" description="Edge temperature at heating station rudder_l_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[179]" valueReference="418" description="Edge temperature at heating station rudder_l_n_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[200]" valueReference="459" description="Edge temperature at heating station rudder_r_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[180]" valueReference="419" description="Edge temperature at heating station rudder_r_le_s0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[201]" valueReference="460" description="Edge temperature at heating station rudder_r_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[181]" valueReference="420" description="Edge temperature at heating station rudder_r_p_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[202]" valueReference="461" description="Edge temperature at heating station rudder_r_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[182]" valueReference="421" description="Edge temperature at heating station rudder_r_p_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[203]" valueReference="462" description="Edge temperature at heating station rudder_r_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[183]" valueReference="422" description="Edge temperature at heating station rudder_r_p_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[204]" valueReference="463" description="Edge temperature at heating station rudder_r_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[184]" valueReference="423" description="Edge temperature at heating station rudder_r_n_s0_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[205]" valueReference="464" description="Edge temperature at heating station rudder_r_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[185]" valueReference="424" description="Edge temperature at heating station rudder_r_n_s0_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[206]" valueReference="465" description="Edge temperature at heating station rudder_r_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[186]" valueReference="425" description="Edge temperature at heating station rudder_r_n_s0_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[207]" valueReference="466" description="Edge temperature at heating station rudder_r_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[187]" valueReference="426" description="Edge temperature at heating station rudder_r_le_s1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[208]" valueReference="467" description="Edge temperature at heating station rudder_r_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[188]" valueReference="427" description="Edge temperature at heating station rudder_r_p_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[209]" valueReference="468" description="Edge temperature at heating station rudder_r_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[189]" valueReference="428" description="Edge temperature at heating station rudder_r_p_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[210]" valueReference="469" description="Edge temperature at heating station rudder_r_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[190]" valueReference="429" description="Edge temperature at heating station rudder_r_p_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[211]" valueReference="470" description="Edge temperature at heating station rudder_r_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[191]" valueReference="430" description="Edge temperature at heating station rudder_r_n_s1_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[212]" valueReference="471" description="Edge temperature at heating station rudder_r_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[192]" valueReference="431" description="Edge temperature at heating station rudder_r_n_s1_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[213]" valueReference="472" description="Edge temperature at heating station rudder_r_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[193]" valueReference="432" description="Edge temperature at heating station rudder_r_n_s1_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[214]" valueReference="473" description="Edge temperature at heating station rudder_r_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[194]" valueReference="433" description="Edge temperature at heating station rudder_r_le_s2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[215]" valueReference="474" description="Edge temperature at heating station rudder_r_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[195]" valueReference="434" description="Edge temperature at heating station rudder_r_p_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[216]" valueReference="475" description="Edge temperature at heating station rudder_r_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[196]" valueReference="435" description="Edge temperature at heating station rudder_r_p_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[217]" valueReference="476" description="Edge temperature at heating station rudder_r_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[197]" valueReference="436" description="Edge temperature at heating station rudder_r_p_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[218]" valueReference="477" description="Edge temperature at heating station rudder_r_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[198]" valueReference="437" description="Edge temperature at heating station rudder_r_n_s2_c0" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[219]" valueReference="478" description="Edge temperature at heating station rudder_r_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[199]" valueReference="438" description="Edge temperature at heating station rudder_r_n_s2_c1" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e[220]" valueReference="479" description="Edge temperature at heating station rudder_r_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="T_e[200]" valueReference="439" description="Edge temperature at heating station rudder_r_n_s2_c2" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[1]" valueReference="480" description="Edge Mach number at heating station nose_le_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[1]" valueReference="440" description="Edge Mach number at heating station nose_le_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[2]" valueReference="481" description="Edge Mach number at heating station nose_le_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[2]" valueReference="441" description="Edge Mach number at heating station nose_le_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[3]" valueReference="482" description="Edge Mach number at heating station nose_le_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[3]" valueReference="442" description="Edge Mach number at heating station nose_le_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[4]" valueReference="483" description="Edge Mach number at heating station nose_le_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[4]" valueReference="443" description="Edge Mach number at heating station nose_le_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[5]" valueReference="484" description="Edge Mach number at heating station fore_up_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[5]" valueReference="444" description="Edge Mach number at heating station fore_up_x0_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[6]" valueReference="485" description="Edge Mach number at heating station fore_up_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[6]" valueReference="445" description="Edge Mach number at heating station fore_up_x0_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[7]" valueReference="486" description="Edge Mach number at heating station fore_up_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[7]" valueReference="446" description="Edge Mach number at heating station fore_up_x0_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[8]" valueReference="487" description="Edge Mach number at heating station fore_up_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[8]" valueReference="447" description="Edge Mach number at heating station fore_up_x0_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[9]" valueReference="488" description="Edge Mach number at heating station fore_up_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[9]" valueReference="448" description="Edge Mach number at heating station fore_up_x1_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[10]" valueReference="489" description="Edge Mach number at heating station fore_up_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[10]" valueReference="449" description="Edge Mach number at heating station fore_up_x1_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[11]" valueReference="490" description="Edge Mach number at heating station fore_up_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[11]" valueReference="450" description="Edge Mach number at heating station fore_up_x1_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[12]" valueReference="491" description="Edge Mach number at heating station fore_up_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[12]" valueReference="451" description="Edge Mach number at heating station fore_up_x1_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[13]" valueReference="492" description="Edge Mach number at heating station fore_up_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[13]" valueReference="452" description="Edge Mach number at heating station fore_up_x2_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[14]" valueReference="493" description="Edge Mach number at heating station fore_up_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[14]" valueReference="453" description="Edge Mach number at heating station fore_up_x2_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[15]" valueReference="494" description="Edge Mach number at heating station fore_up_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[15]" valueReference="454" description="Edge Mach number at heating station fore_up_x2_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[16]" valueReference="495" description="Edge Mach number at heating station fore_up_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[16]" valueReference="455" description="Edge Mach number at heating station fore_up_x2_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[17]" valueReference="496" description="Edge Mach number at heating station fore_up_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[17]" valueReference="456" description="Edge Mach number at heating station fore_up_x3_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[18]" valueReference="497" description="Edge Mach number at heating station fore_up_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[18]" valueReference="457" description="Edge Mach number at heating station fore_up_x3_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[19]" valueReference="498" description="Edge Mach number at heating station fore_up_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[19]" valueReference="458" description="Edge Mach number at heating station fore_up_x3_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[20]" valueReference="499" description="Edge Mach number at heating station fore_up_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[20]" valueReference="459" description="Edge Mach number at heating station fore_up_x3_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[21]" valueReference="500" description="Edge Mach number at heating station fore_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[21]" valueReference="460" description="Edge Mach number at heating station fore_up_x4_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[22]" valueReference="501" description="Edge Mach number at heating station fore_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[22]" valueReference="461" description="Edge Mach number at heating station fore_up_x4_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[23]" valueReference="502" description="Edge Mach number at heating station fore_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[23]" valueReference="462" description="Edge Mach number at heating station fore_up_x4_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[24]" valueReference="503" description="Edge Mach number at heating station fore_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[24]" valueReference="463" description="Edge Mach number at heating station fore_up_x4_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[25]" valueReference="504" description="Edge Mach number at heating station fore_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[25]" valueReference="464" description="Edge Mach number at heating station fore_up_x5_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[26]" valueReference="505" description="Edge Mach number at heating station fore_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[26]" valueReference="465" description="Edge Mach number at heating station fore_up_x5_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[27]" valueReference="506" description="Edge Mach number at heating station fore_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[27]" valueReference="466" description="Edge Mach number at heating station fore_up_x5_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[28]" valueReference="507" description="Edge Mach number at heating station fore_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[28]" valueReference="467" description="Edge Mach number at heating station fore_up_x5_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[29]" valueReference="508" description="Edge Mach number at heating station fore_up_x6_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[29]" valueReference="468" description="Edge Mach number at heating station fore_up_x6_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[30]" valueReference="509" description="Edge Mach number at heating station fore_up_x6_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[30]" valueReference="469" description="Edge Mach number at heating station fore_up_x6_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[31]" valueReference="510" description="Edge Mach number at heating station fore_up_x6_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[31]" valueReference="470" description="Edge Mach number at heating station fore_up_x6_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[32]" valueReference="511" description="Edge Mach number at heating station fore_up_x6_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[32]" valueReference="471" description="Edge Mach number at heating station fore_up_x6_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[33]" valueReference="512" description="Edge Mach number at heating station fore_up_x7_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[33]" valueReference="472" description="Edge Mach number at heating station fore_up_x7_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[34]" valueReference="513" description="Edge Mach number at heating station fore_up_x7_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[34]" valueReference="473" description="Edge Mach number at heating station fore_up_x7_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[35]" valueReference="514" description="Edge Mach number at heating station fore_up_x7_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[35]" valueReference="474" description="Edge Mach number at heating station fore_up_x7_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[36]" valueReference="515" description="Edge Mach number at heating station fore_up_x7_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[36]" valueReference="475" description="Edge Mach number at heating station fore_up_x7_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[37]" valueReference="516" description="Edge Mach number at heating station fore_lo_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[37]" valueReference="476" description="Edge Mach number at heating station fore_lo_x0_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[38]" valueReference="517" description="Edge Mach number at heating station fore_lo_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[38]" valueReference="477" description="Edge Mach number at heating station fore_lo_x0_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[39]" valueReference="518" description="Edge Mach number at heating station fore_lo_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[39]" valueReference="478" description="Edge Mach number at heating station fore_lo_x0_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[40]" valueReference="519" description="Edge Mach number at heating station fore_lo_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[40]" valueReference="479" description="Edge Mach number at heating station fore_lo_x0_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[41]" valueReference="520" description="Edge Mach number at heating station fore_lo_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[41]" valueReference="480" description="Edge Mach number at heating station fore_lo_x1_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[42]" valueReference="521" description="Edge Mach number at heating station fore_lo_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[42]" valueReference="481" description="Edge Mach number at heating station fore_lo_x1_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[43]" valueReference="522" description="Edge Mach number at heating station fore_lo_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[43]" valueReference="482" description="Edge Mach number at heating station fore_lo_x1_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[44]" valueReference="523" description="Edge Mach number at heating station fore_lo_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[44]" valueReference="483" description="Edge Mach number at heating station fore_lo_x1_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[45]" valueReference="524" description="Edge Mach number at heating station fore_lo_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[45]" valueReference="484" description="Edge Mach number at heating station fore_lo_x2_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[46]" valueReference="525" description="Edge Mach number at heating station fore_lo_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[46]" valueReference="485" description="Edge Mach number at heating station fore_lo_x2_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[47]" valueReference="526" description="Edge Mach number at heating station fore_lo_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[47]" valueReference="486" description="Edge Mach number at heating station fore_lo_x2_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[48]" valueReference="527" description="Edge Mach number at heating station fore_lo_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[48]" valueReference="487" description="Edge Mach number at heating station fore_lo_x2_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[49]" valueReference="528" description="Edge Mach number at heating station fore_lo_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[49]" valueReference="488" description="Edge Mach number at heating station fore_lo_x3_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[50]" valueReference="529" description="Edge Mach number at heating station fore_lo_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[50]" valueReference="489" description="Edge Mach number at heating station fore_lo_x3_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[51]" valueReference="530" description="Edge Mach number at heating station fore_lo_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[51]" valueReference="490" description="Edge Mach number at heating station fore_lo_x3_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[52]" valueReference="531" description="Edge Mach number at heating station fore_lo_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[52]" valueReference="491" description="Edge Mach number at heating station fore_lo_x3_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[53]" valueReference="532" description="Edge Mach number at heating station fore_lo_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[53]" valueReference="492" description="Edge Mach number at heating station fore_lo_x4_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[54]" valueReference="533" description="Edge Mach number at heating station fore_lo_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[54]" valueReference="493" description="Edge Mach number at heating station fore_lo_x4_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[55]" valueReference="534" description="Edge Mach number at heating station fore_lo_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[55]" valueReference="494" description="Edge Mach number at heating station fore_lo_x4_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[56]" valueReference="535" description="Edge Mach number at heating station fore_lo_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[56]" valueReference="495" description="Edge Mach number at heating station fore_lo_x4_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[57]" valueReference="536" description="Edge Mach number at heating station fore_lo_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[57]" valueReference="496" description="Edge Mach number at heating station fore_lo_x5_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[58]" valueReference="537" description="Edge Mach number at heating station fore_lo_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[58]" valueReference="497" description="Edge Mach number at heating station fore_lo_x5_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[59]" valueReference="538" description="Edge Mach number at heating station fore_lo_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[59]" valueReference="498" description="Edge Mach number at heating station fore_lo_x5_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[60]" valueReference="539" description="Edge Mach number at heating station fore_lo_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[60]" valueReference="499" description="Edge Mach number at heating station fore_lo_x5_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[61]" valueReference="540" description="Edge Mach number at heating station aft_up_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[61]" valueReference="500" description="Edge Mach number at heating station aft_up_x0_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[62]" valueReference="541" description="Edge Mach number at heating station aft_up_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[62]" valueReference="501" description="Edge Mach number at heating station aft_up_x0_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[63]" valueReference="542" description="Edge Mach number at heating station aft_up_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[63]" valueReference="502" description="Edge Mach number at heating station aft_up_x0_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[64]" valueReference="543" description="Edge Mach number at heating station aft_up_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[64]" valueReference="503" description="Edge Mach number at heating station aft_up_x0_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[65]" valueReference="544" description="Edge Mach number at heating station aft_up_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[65]" valueReference="504" description="Edge Mach number at heating station aft_up_x1_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[66]" valueReference="545" description="Edge Mach number at heating station aft_up_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[66]" valueReference="505" description="Edge Mach number at heating station aft_up_x1_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[67]" valueReference="546" description="Edge Mach number at heating station aft_up_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[67]" valueReference="506" description="Edge Mach number at heating station aft_up_x1_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[68]" valueReference="547" description="Edge Mach number at heating station aft_up_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[68]" valueReference="507" description="Edge Mach number at heating station aft_up_x1_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[69]" valueReference="548" description="Edge Mach number at heating station aft_up_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[69]" valueReference="508" description="Edge Mach number at heating station aft_up_x2_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[70]" valueReference="549" description="Edge Mach number at heating station aft_up_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[70]" valueReference="509" description="Edge Mach number at heating station aft_up_x2_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[71]" valueReference="550" description="Edge Mach number at heating station aft_up_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[71]" valueReference="510" description="Edge Mach number at heating station aft_up_x2_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[72]" valueReference="551" description="Edge Mach number at heating station aft_up_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[72]" valueReference="511" description="Edge Mach number at heating station aft_up_x2_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[73]" valueReference="552" description="Edge Mach number at heating station aft_up_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[73]" valueReference="512" description="Edge Mach number at heating station aft_up_x3_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[74]" valueReference="553" description="Edge Mach number at heating station aft_up_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[74]" valueReference="513" description="Edge Mach number at heating station aft_up_x3_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[75]" valueReference="554" description="Edge Mach number at heating station aft_up_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[75]" valueReference="514" description="Edge Mach number at heating station aft_up_x3_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[76]" valueReference="555" description="Edge Mach number at heating station aft_up_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[76]" valueReference="515" description="Edge Mach number at heating station aft_up_x3_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[77]" valueReference="556" description="Edge Mach number at heating station aft_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[77]" valueReference="516" description="Edge Mach number at heating station aft_up_x4_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[78]" valueReference="557" description="Edge Mach number at heating station aft_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[78]" valueReference="517" description="Edge Mach number at heating station aft_up_x4_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[79]" valueReference="558" description="Edge Mach number at heating station aft_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[79]" valueReference="518" description="Edge Mach number at heating station aft_up_x4_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[80]" valueReference="559" description="Edge Mach number at heating station aft_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[80]" valueReference="519" description="Edge Mach number at heating station aft_up_x4_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[81]" valueReference="560" description="Edge Mach number at heating station aft_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[81]" valueReference="520" description="Edge Mach number at heating station aft_up_x5_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[82]" valueReference="561" description="Edge Mach number at heating station aft_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[82]" valueReference="521" description="Edge Mach number at heating station aft_up_x5_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[83]" valueReference="562" description="Edge Mach number at heating station aft_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[83]" valueReference="522" description="Edge Mach number at heating station aft_up_x5_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[84]" valueReference="563" description="Edge Mach number at heating station aft_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[84]" valueReference="523" description="Edge Mach number at heating station aft_up_x5_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[85]" valueReference="564" description="Edge Mach number at heating station aft_ramp_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[85]" valueReference="524" description="Edge Mach number at heating station cowl_x0_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[86]" valueReference="565" description="Edge Mach number at heating station aft_ramp_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[86]" valueReference="525" description="Edge Mach number at heating station cowl_x0_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[87]" valueReference="566" description="Edge Mach number at heating station aft_ramp_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[87]" valueReference="526" description="Edge Mach number at heating station cowl_x0_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[88]" valueReference="567" description="Edge Mach number at heating station aft_ramp_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[88]" valueReference="527" description="Edge Mach number at heating station cowl_x0_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[89]" valueReference="568" description="Edge Mach number at heating station aft_ramp_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[89]" valueReference="528" description="Edge Mach number at heating station cowl_x1_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[90]" valueReference="569" description="Edge Mach number at heating station aft_ramp_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[90]" valueReference="529" description="Edge Mach number at heating station cowl_x1_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[91]" valueReference="570" description="Edge Mach number at heating station aft_ramp_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[91]" valueReference="530" description="Edge Mach number at heating station cowl_x1_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[92]" valueReference="571" description="Edge Mach number at heating station aft_ramp_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[92]" valueReference="531" description="Edge Mach number at heating station cowl_x1_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[93]" valueReference="572" description="Edge Mach number at heating station aft_ramp_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[93]" valueReference="532" description="Edge Mach number at heating station cowl_x2_e0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[94]" valueReference="573" description="Edge Mach number at heating station aft_ramp_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[94]" valueReference="533" description="Edge Mach number at heating station cowl_x2_e1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[95]" valueReference="574" description="Edge Mach number at heating station aft_ramp_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[95]" valueReference="534" description="Edge Mach number at heating station cowl_x2_e2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[96]" valueReference="575" description="Edge Mach number at heating station aft_ramp_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[96]" valueReference="535" description="Edge Mach number at heating station cowl_x2_e3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[97]" valueReference="576" description="Edge Mach number at heating station aft_ramp_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[97]" valueReference="536" description="Edge Mach number at heating station side_r_x0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[98]" valueReference="577" description="Edge Mach number at heating station aft_ramp_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[98]" valueReference="537" description="Edge Mach number at heating station side_r_x1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[99]" valueReference="578" description="Edge Mach number at heating station aft_ramp_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[99]" valueReference="538" description="Edge Mach number at heating station side_r_x2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[100]" valueReference="579" description="Edge Mach number at heating station aft_ramp_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[100]" valueReference="539" description="Edge Mach number at heating station side_r_x3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[101]" valueReference="580" description="Edge Mach number at heating station aft_ramp_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[101]" valueReference="540" description="Edge Mach number at heating station side_r_x4" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[102]" valueReference="581" description="Edge Mach number at heating station aft_ramp_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[102]" valueReference="541" description="Edge Mach number at heating station side_r_x5" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[103]" valueReference="582" description="Edge Mach number at heating station aft_ramp_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[103]" valueReference="542" description="Edge Mach number at heating station side_r_x6" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[104]" valueReference="583" description="Edge Mach number at heating station aft_ramp_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[104]" valueReference="543" description="Edge Mach number at heating station side_r_x7" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[105]" valueReference="584" description="Edge Mach number at heating station cowl_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[105]" valueReference="544" description="Edge Mach number at heating station engine_side_r_x0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[106]" valueReference="585" description="Edge Mach number at heating station cowl_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[106]" valueReference="545" description="Edge Mach number at heating station engine_side_r_x1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[107]" valueReference="586" description="Edge Mach number at heating station cowl_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[107]" valueReference="546" description="Edge Mach number at heating station side_l_x0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[108]" valueReference="587" description="Edge Mach number at heating station cowl_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[108]" valueReference="547" description="Edge Mach number at heating station side_l_x1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[109]" valueReference="588" description="Edge Mach number at heating station cowl_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[109]" valueReference="548" description="Edge Mach number at heating station side_l_x2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[110]" valueReference="589" description="Edge Mach number at heating station cowl_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[110]" valueReference="549" description="Edge Mach number at heating station side_l_x3" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[111]" valueReference="590" description="Edge Mach number at heating station cowl_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[111]" valueReference="550" description="Edge Mach number at heating station side_l_x4" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[112]" valueReference="591" description="Edge Mach number at heating station cowl_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[112]" valueReference="551" description="Edge Mach number at heating station side_l_x5" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[113]" valueReference="592" description="Edge Mach number at heating station cowl_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[113]" valueReference="552" description="Edge Mach number at heating station side_l_x6" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[114]" valueReference="593" description="Edge Mach number at heating station cowl_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[114]" valueReference="553" description="Edge Mach number at heating station side_l_x7" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[115]" valueReference="594" description="Edge Mach number at heating station cowl_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[115]" valueReference="554" description="Edge Mach number at heating station engine_side_l_x0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[116]" valueReference="595" description="Edge Mach number at heating station cowl_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[116]" valueReference="555" description="Edge Mach number at heating station engine_side_l_x1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[117]" valueReference="596" description="Edge Mach number at heating station side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[117]" valueReference="556" description="Edge Mach number at heating station elevon_l_le_s0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[118]" valueReference="597" description="Edge Mach number at heating station side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[118]" valueReference="557" description="Edge Mach number at heating station elevon_l_p_s0_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[119]" valueReference="598" description="Edge Mach number at heating station side_r_x2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[119]" valueReference="558" description="Edge Mach number at heating station elevon_l_p_s0_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[120]" valueReference="599" description="Edge Mach number at heating station side_r_x3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[120]" valueReference="559" description="Edge Mach number at heating station elevon_l_p_s0_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[121]" valueReference="600" description="Edge Mach number at heating station side_r_x4" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[121]" valueReference="560" description="Edge Mach number at heating station elevon_l_n_s0_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[122]" valueReference="601" description="Edge Mach number at heating station side_r_x5" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[122]" valueReference="561" description="Edge Mach number at heating station elevon_l_n_s0_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[123]" valueReference="602" description="Edge Mach number at heating station side_r_x6" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[123]" valueReference="562" description="Edge Mach number at heating station elevon_l_n_s0_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[124]" valueReference="603" description="Edge Mach number at heating station side_r_x7" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[124]" valueReference="563" description="Edge Mach number at heating station elevon_l_le_s1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[125]" valueReference="604" description="Edge Mach number at heating station engine_side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[125]" valueReference="564" description="Edge Mach number at heating station elevon_l_p_s1_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[126]" valueReference="605" description="Edge Mach number at heating station engine_side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[126]" valueReference="565" description="Edge Mach number at heating station elevon_l_p_s1_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[127]" valueReference="606" description="Edge Mach number at heating station side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[127]" valueReference="566" description="Edge Mach number at heating station elevon_l_p_s1_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[128]" valueReference="607" description="Edge Mach number at heating station side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[128]" valueReference="567" description="Edge Mach number at heating station elevon_l_n_s1_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[129]" valueReference="608" description="Edge Mach number at heating station side_l_x2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[129]" valueReference="568" description="Edge Mach number at heating station elevon_l_n_s1_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[130]" valueReference="609" description="Edge Mach number at heating station side_l_x3" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[130]" valueReference="569" description="Edge Mach number at heating station elevon_l_n_s1_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[131]" valueReference="610" description="Edge Mach number at heating station side_l_x4" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[131]" valueReference="570" description="Edge Mach number at heating station elevon_l_le_s2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[132]" valueReference="611" description="Edge Mach number at heating station side_l_x5" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[132]" valueReference="571" description="Edge Mach number at heating station elevon_l_p_s2_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[133]" valueReference="612" description="Edge Mach number at heating station side_l_x6" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[133]" valueReference="572" description="Edge Mach number at heating station elevon_l_p_s2_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[134]" valueReference="613" description="Edge Mach number at heating station side_l_x7" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[134]" valueReference="573" description="Edge Mach number at heating station elevon_l_p_s2_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[135]" valueReference="614" description="Edge Mach number at heating station engine_side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[135]" valueReference="574" description="Edge Mach number at heating station elevon_l_n_s2_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[136]" valueReference="615" description="Edge Mach number at heating station engine_side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[136]" valueReference="575" description="Edge Mach number at heating station elevon_l_n_s2_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[137]" valueReference="616" description="Edge Mach number at heating station elevon_l_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[137]" valueReference="576" description="Edge Mach number at heating station elevon_l_n_s2_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[138]" valueReference="617" description="Edge Mach number at heating station elevon_l_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[138]" valueReference="577" description="Edge Mach number at heating station elevon_r_le_s0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[139]" valueReference="618" description="Edge Mach number at heating station elevon_l_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[139]" valueReference="578" description="Edge Mach number at heating station elevon_r_p_s0_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[140]" valueReference="619" description="Edge Mach number at heating station elevon_l_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[140]" valueReference="579" description="Edge Mach number at heating station elevon_r_p_s0_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[141]" valueReference="620" description="Edge Mach number at heating station elevon_l_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[141]" valueReference="580" description="Edge Mach number at heating station elevon_r_p_s0_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[142]" valueReference="621" description="Edge Mach number at heating station elevon_l_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[142]" valueReference="581" description="Edge Mach number at heating station elevon_r_n_s0_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[143]" valueReference="622" description="Edge Mach number at heating station elevon_l_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[143]" valueReference="582" description="Edge Mach number at heating station elevon_r_n_s0_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[144]" valueReference="623" description="Edge Mach number at heating station elevon_l_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[144]" valueReference="583" description="Edge Mach number at heating station elevon_r_n_s0_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[145]" valueReference="624" description="Edge Mach number at heating station elevon_l_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[145]" valueReference="584" description="Edge Mach number at heating station elevon_r_le_s1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[146]" valueReference="625" description="Edge Mach number at heating station elevon_l_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[146]" valueReference="585" description="Edge Mach number at heating station elevon_r_p_s1_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[147]" valueReference="626" description="Edge Mach number at heating station elevon_l_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[147]" valueReference="586" description="Edge Mach number at heating station elevon_r_p_s1_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[148]" valueReference="627" description="Edge Mach number at heating station elevon_l_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[148]" valueReference="587" description="Edge Mach number at heating station elevon_r_p_s1_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[149]" valueReference="628" description="Edge Mach number at heating station elevon_l_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[149]" valueReference="588" description="Edge Mach number at heating station elevon_r_n_s1_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[150]" valueReference="629" description="Edge Mach number at heating station elevon_l_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[150]" valueReference="589" description="Edge Mach number at heating station elevon_r_n_s1_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[151]" valueReference="630" description="Edge Mach number at heating station elevon_l_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[151]" valueReference="590" description="Edge Mach number at heating station elevon_r_n_s1_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[152]" valueReference="631" description="Edge Mach number at heating station elevon_l_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[152]" valueReference="591" description="Edge Mach number at heating station elevon_r_le_s2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[153]" valueReference="632" description="Edge Mach number at heating station elevon_l_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[153]" valueReference="592" description="Edge Mach number at heating station elevon_r_p_s2_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[154]" valueReference="633" description="Edge Mach number at heating station elevon_l_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[154]" valueReference="593" description="Edge Mach number at heating station elevon_r_p_s2_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[155]" valueReference="634" description="Edge Mach number at heating station elevon_l_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[155]" valueReference="594" description="Edge Mach number at heating station elevon_r_p_s2_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[156]" valueReference="635" description="Edge Mach number at heating station elevon_l_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[156]" valueReference="595" description="Edge Mach number at heating station elevon_r_n_s2_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[157]" valueReference="636" description="Edge Mach number at heating station elevon_l_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[157]" valueReference="596" description="Edge Mach number at heating station elevon_r_n_s2_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[158]" valueReference="637" description="Edge Mach number at heating station elevon_r_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[158]" valueReference="597" description="Edge Mach number at heating station elevon_r_n_s2_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[159]" valueReference="638" description="Edge Mach number at heating station elevon_r_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[159]" valueReference="598" description="Edge Mach number at heating station rudder_l_le_s0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[160]" valueReference="639" description="Edge Mach number at heating station elevon_r_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[160]" valueReference="599" description="Edge Mach number at heating station rudder_l_p_s0_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[161]" valueReference="640" description="Edge Mach number at heating station elevon_r_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[161]" valueReference="600" description="Edge Mach number at heating station rudder_l_p_s0_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[162]" valueReference="641" description="Edge Mach number at heating station elevon_r_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[162]" valueReference="601" description="Edge Mach number at heating station rudder_l_p_s0_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[163]" valueReference="642" description="Edge Mach number at heating station elevon_r_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[163]" valueReference="602" description="Edge Mach number at heating station rudder_l_n_s0_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[164]" valueReference="643" description="Edge Mach number at heating station elevon_r_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[164]" valueReference="603" description="Edge Mach number at heating station rudder_l_n_s0_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[165]" valueReference="644" description="Edge Mach number at heating station elevon_r_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[165]" valueReference="604" description="Edge Mach number at heating station rudder_l_n_s0_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[166]" valueReference="645" description="Edge Mach number at heating station elevon_r_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[166]" valueReference="605" description="Edge Mach number at heating station rudder_l_le_s1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[167]" valueReference="646" description="Edge Mach number at heating station elevon_r_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[167]" valueReference="606" description="Edge Mach number at heating station rudder_l_p_s1_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[168]" valueReference="647" description="Edge Mach number at heating station elevon_r_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[168]" valueReference="607" description="Edge Mach number at heating station rudder_l_p_s1_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[169]" valueReference="648" description="Edge Mach number at heating station elevon_r_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[169]" valueReference="608" description="Edge Mach number at heating station rudder_l_p_s1_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[170]" valueReference="649" description="Edge Mach number at heating station elevon_r_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[170]" valueReference="609" description="Edge Mach number at heating station rudder_l_n_s1_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[171]" valueReference="650" description="Edge Mach number at heating station elevon_r_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[171]" valueReference="610" description="Edge Mach number at heating station rudder_l_n_s1_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[172]" valueReference="651" description="Edge Mach number at heating station elevon_r_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[172]" valueReference="611" description="Edge Mach number at heating station rudder_l_n_s1_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[173]" valueReference="652" description="Edge Mach number at heating station elevon_r_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[173]" valueReference="612" description="Edge Mach number at heating station rudder_l_le_s2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[174]" valueReference="653" description="Edge Mach number at heating station elevon_r_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[174]" valueReference="613" description="Edge Mach number at heating station rudder_l_p_s2_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[175]" valueReference="654" description="Edge Mach number at heating station elevon_r_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[175]" valueReference="614" description="Edge Mach number at heating station rudder_l_p_s2_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[176]" valueReference="655" description="Edge Mach number at heating station elevon_r_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[176]" valueReference="615" description="Edge Mach number at heating station rudder_l_p_s2_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[177]" valueReference="656" description="Edge Mach number at heating station elevon_r_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[177]" valueReference="616" description="Edge Mach number at heating station rudder_l_n_s2_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[178]" valueReference="657" description="Edge Mach number at heating station elevon_r_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[178]" valueReference="617" description="Edge Mach number at heating station rudder_l_n_s2_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[179]" valueReference="658" description="Edge Mach number at heating station rudder_l_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[179]" valueReference="618" description="Edge Mach number at heating station rudder_l_n_s2_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[180]" valueReference="659" description="Edge Mach number at heating station rudder_l_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[180]" valueReference="619" description="Edge Mach number at heating station rudder_r_le_s0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[181]" valueReference="660" description="Edge Mach number at heating station rudder_l_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[181]" valueReference="620" description="Edge Mach number at heating station rudder_r_p_s0_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[182]" valueReference="661" description="Edge Mach number at heating station rudder_l_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[182]" valueReference="621" description="Edge Mach number at heating station rudder_r_p_s0_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[183]" valueReference="662" description="Edge Mach number at heating station rudder_l_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[183]" valueReference="622" description="Edge Mach number at heating station rudder_r_p_s0_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[184]" valueReference="663" description="Edge Mach number at heating station rudder_l_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[184]" valueReference="623" description="Edge Mach number at heating station rudder_r_n_s0_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[185]" valueReference="664" description="Edge Mach number at heating station rudder_l_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[185]" valueReference="624" description="Edge Mach number at heating station rudder_r_n_s0_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[186]" valueReference="665" description="Edge Mach number at heating station rudder_l_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[186]" valueReference="625" description="Edge Mach number at heating station rudder_r_n_s0_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[187]" valueReference="666" description="Edge Mach number at heating station rudder_l_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[187]" valueReference="626" description="Edge Mach number at heating station rudder_r_le_s1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[188]" valueReference="667" description="Edge Mach number at heating station rudder_l_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[188]" valueReference="627" description="Edge Mach number at heating station rudder_r_p_s1_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[189]" valueReference="668" description="Edge Mach number at heating station rudder_l_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[189]" valueReference="628" description="Edge Mach number at heating station rudder_r_p_s1_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[190]" valueReference="669" description="Edge Mach number at heating station rudder_l_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[190]" valueReference="629" description="Edge Mach number at heating station rudder_r_p_s1_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[191]" valueReference="670" description="Edge Mach number at heating station rudder_l_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[191]" valueReference="630" description="Edge Mach number at heating station rudder_r_n_s1_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[192]" valueReference="671" description="Edge Mach number at heating station rudder_l_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[192]" valueReference="631" description="Edge Mach number at heating station rudder_r_n_s1_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[193]" valueReference="672" description="Edge Mach number at heating station rudder_l_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[193]" valueReference="632" description="Edge Mach number at heating station rudder_r_n_s1_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[194]" valueReference="673" description="Edge Mach number at heating station rudder_l_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[194]" valueReference="633" description="Edge Mach number at heating station rudder_r_le_s2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[195]" valueReference="674" description="Edge Mach number at heating station rudder_l_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[195]" valueReference="634" description="Edge Mach number at heating station rudder_r_p_s2_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[196]" valueReference="675" description="Edge Mach number at heating station rudder_l_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[196]" valueReference="635" description="Edge Mach number at heating station rudder_r_p_s2_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[197]" valueReference="676" description="Edge Mach number at heating station rudder_l_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[197]" valueReference="636" description="Edge Mach number at heating station rudder_r_p_s2_c2" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[198]" valueReference="677" description="Edge Mach number at heating station rudder_l_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[198]" valueReference="637" description="Edge Mach number at heating station rudder_r_n_s2_c0" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[199]" valueReference="678" description="Edge Mach number at heating station rudder_l_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[199]" valueReference="638" description="Edge Mach number at heating station rudder_r_n_s2_c1" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="M_e[200]" valueReference="679" description="Edge Mach number at heating station rudder_r_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="M_e[200]" valueReference="639" description="Edge Mach number at heating station rudder_r_n_s2_c2" causality="output" variability="continuous">
       <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[201]" valueReference="680" description="Edge Mach number at heating station rudder_r_p_s0_c0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[202]" valueReference="681" description="Edge Mach number at heating station rudder_r_p_s0_c1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[203]" valueReference="682" description="Edge Mach number at heating station rudder_r_p_s0_c2" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[204]" valueReference="683" description="Edge Mach number at heating station rudder_r_n_s0_c0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[205]" valueReference="684" description="Edge Mach number at heating station rudder_r_n_s0_c1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[206]" valueReference="685" description="Edge Mach number at heating station rudder_r_n_s0_c2" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[207]" valueReference="686" description="Edge Mach number at heating station rudder_r_le_s1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[208]" valueReference="687" description="Edge Mach number at heating station rudder_r_p_s1_c0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[209]" valueReference="688" description="Edge Mach number at heating station rudder_r_p_s1_c1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[210]" valueReference="689" description="Edge Mach number at heating station rudder_r_p_s1_c2" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[211]" valueReference="690" description="Edge Mach number at heating station rudder_r_n_s1_c0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[212]" valueReference="691" description="Edge Mach number at heating station rudder_r_n_s1_c1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[213]" valueReference="692" description="Edge Mach number at heating station rudder_r_n_s1_c2" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[214]" valueReference="693" description="Edge Mach number at heating station rudder_r_le_s2" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[215]" valueReference="694" description="Edge Mach number at heating station rudder_r_p_s2_c0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[216]" valueReference="695" description="Edge Mach number at heating station rudder_r_p_s2_c1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[217]" valueReference="696" description="Edge Mach number at heating station rudder_r_p_s2_c2" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[218]" valueReference="697" description="Edge Mach number at heating station rudder_r_n_s2_c0" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[219]" valueReference="698" description="Edge Mach number at heating station rudder_r_n_s2_c1" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="M_e[220]" valueReference="699" description="Edge Mach number at heating station rudder_r_n_s2_c2" causality="output" variability="continuous">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[1]" valueReference="700" description="Edge velocity at heating station nose_le_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[2]" valueReference="701" description="Edge velocity at heating station nose_le_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[3]" valueReference="702" description="Edge velocity at heating station nose_le_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[4]" valueReference="703" description="Edge velocity at heating station nose_le_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[5]" valueReference="704" description="Edge velocity at heating station fore_up_x0_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[6]" valueReference="705" description="Edge velocity at heating station fore_up_x0_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[7]" valueReference="706" description="Edge velocity at heating station fore_up_x0_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[8]" valueReference="707" description="Edge velocity at heating station fore_up_x0_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[9]" valueReference="708" description="Edge velocity at heating station fore_up_x1_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[10]" valueReference="709" description="Edge velocity at heating station fore_up_x1_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[11]" valueReference="710" description="Edge velocity at heating station fore_up_x1_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[12]" valueReference="711" description="Edge velocity at heating station fore_up_x1_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[13]" valueReference="712" description="Edge velocity at heating station fore_up_x2_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[14]" valueReference="713" description="Edge velocity at heating station fore_up_x2_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[15]" valueReference="714" description="Edge velocity at heating station fore_up_x2_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[16]" valueReference="715" description="Edge velocity at heating station fore_up_x2_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[17]" valueReference="716" description="Edge velocity at heating station fore_up_x3_e0" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[18]" valueReference="717" description="Edge velocity at heating station fore_up_x3_e1" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[19]" valueReference="718" description="Edge velocity at heating station fore_up_x3_e2" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="V_e[20]" valueReference="719" description="Edge velocity at heating station fore_up_x3_e3" causality="output" variability="continuous">
-      <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[21]" valueReference="720" description="Edge velocity at heating station fore_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[1]" valueReference="640" description="Edge velocity at heating station nose_le_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[22]" valueReference="721" description="Edge velocity at heating station fore_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[2]" valueReference="641" description="Edge velocity at heating station nose_le_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[23]" valueReference="722" description="Edge velocity at heating station fore_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[3]" valueReference="642" description="Edge velocity at heating station nose_le_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[24]" valueReference="723" description="Edge velocity at heating station fore_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[4]" valueReference="643" description="Edge velocity at heating station nose_le_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[25]" valueReference="724" description="Edge velocity at heating station fore_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[5]" valueReference="644" description="Edge velocity at heating station fore_up_x0_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[26]" valueReference="725" description="Edge velocity at heating station fore_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[6]" valueReference="645" description="Edge velocity at heating station fore_up_x0_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[27]" valueReference="726" description="Edge velocity at heating station fore_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[7]" valueReference="646" description="Edge velocity at heating station fore_up_x0_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[28]" valueReference="727" description="Edge velocity at heating station fore_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[8]" valueReference="647" description="Edge velocity at heating station fore_up_x0_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[29]" valueReference="728" description="Edge velocity at heating station fore_up_x6_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[9]" valueReference="648" description="Edge velocity at heating station fore_up_x1_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[30]" valueReference="729" description="Edge velocity at heating station fore_up_x6_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[10]" valueReference="649" description="Edge velocity at heating station fore_up_x1_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[31]" valueReference="730" description="Edge velocity at heating station fore_up_x6_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[11]" valueReference="650" description="Edge velocity at heating station fore_up_x1_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[32]" valueReference="731" description="Edge velocity at heating station fore_up_x6_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[12]" valueReference="651" description="Edge velocity at heating station fore_up_x1_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[33]" valueReference="732" description="Edge velocity at heating station fore_up_x7_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[13]" valueReference="652" description="Edge velocity at heating station fore_up_x2_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[34]" valueReference="733" description="Edge velocity at heating station fore_up_x7_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[14]" valueReference="653" description="Edge velocity at heating station fore_up_x2_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[35]" valueReference="734" description="Edge velocity at heating station fore_up_x7_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[15]" valueReference="654" description="Edge velocity at heating station fore_up_x2_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[36]" valueReference="735" description="Edge velocity at heating station fore_up_x7_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[16]" valueReference="655" description="Edge velocity at heating station fore_up_x2_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[37]" valueReference="736" description="Edge velocity at heating station fore_lo_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[17]" valueReference="656" description="Edge velocity at heating station fore_up_x3_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[38]" valueReference="737" description="Edge velocity at heating station fore_lo_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[18]" valueReference="657" description="Edge velocity at heating station fore_up_x3_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[39]" valueReference="738" description="Edge velocity at heating station fore_lo_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[19]" valueReference="658" description="Edge velocity at heating station fore_up_x3_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[40]" valueReference="739" description="Edge velocity at heating station fore_lo_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[20]" valueReference="659" description="Edge velocity at heating station fore_up_x3_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[41]" valueReference="740" description="Edge velocity at heating station fore_lo_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[21]" valueReference="660" description="Edge velocity at heating station fore_up_x4_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[42]" valueReference="741" description="Edge velocity at heating station fore_lo_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[22]" valueReference="661" description="Edge velocity at heating station fore_up_x4_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[43]" valueReference="742" description="Edge velocity at heating station fore_lo_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[23]" valueReference="662" description="Edge velocity at heating station fore_up_x4_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[44]" valueReference="743" description="Edge velocity at heating station fore_lo_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[24]" valueReference="663" description="Edge velocity at heating station fore_up_x4_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[45]" valueReference="744" description="Edge velocity at heating station fore_lo_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[25]" valueReference="664" description="Edge velocity at heating station fore_up_x5_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[46]" valueReference="745" description="Edge velocity at heating station fore_lo_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[26]" valueReference="665" description="Edge velocity at heating station fore_up_x5_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[47]" valueReference="746" description="Edge velocity at heating station fore_lo_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[27]" valueReference="666" description="Edge velocity at heating station fore_up_x5_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[48]" valueReference="747" description="Edge velocity at heating station fore_lo_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[28]" valueReference="667" description="Edge velocity at heating station fore_up_x5_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[49]" valueReference="748" description="Edge velocity at heating station fore_lo_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[29]" valueReference="668" description="Edge velocity at heating station fore_up_x6_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[50]" valueReference="749" description="Edge velocity at heating station fore_lo_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[30]" valueReference="669" description="Edge velocity at heating station fore_up_x6_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[51]" valueReference="750" description="Edge velocity at heating station fore_lo_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[31]" valueReference="670" description="Edge velocity at heating station fore_up_x6_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[52]" valueReference="751" description="Edge velocity at heating station fore_lo_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[32]" valueReference="671" description="Edge velocity at heating station fore_up_x6_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[53]" valueReference="752" description="Edge velocity at heating station fore_lo_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[33]" valueReference="672" description="Edge velocity at heating station fore_up_x7_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[54]" valueReference="753" description="Edge velocity at heating station fore_lo_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[34]" valueReference="673" description="Edge velocity at heating station fore_up_x7_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[55]" valueReference="754" description="Edge velocity at heating station fore_lo_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[35]" valueReference="674" description="Edge velocity at heating station fore_up_x7_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[56]" valueReference="755" description="Edge velocity at heating station fore_lo_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[36]" valueReference="675" description="Edge velocity at heating station fore_up_x7_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[57]" valueReference="756" description="Edge velocity at heating station fore_lo_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[37]" valueReference="676" description="Edge velocity at heating station fore_lo_x0_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[58]" valueReference="757" description="Edge velocity at heating station fore_lo_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[38]" valueReference="677" description="Edge velocity at heating station fore_lo_x0_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[59]" valueReference="758" description="Edge velocity at heating station fore_lo_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[39]" valueReference="678" description="Edge velocity at heating station fore_lo_x0_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[60]" valueReference="759" description="Edge velocity at heating station fore_lo_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[40]" valueReference="679" description="Edge velocity at heating station fore_lo_x0_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[61]" valueReference="760" description="Edge velocity at heating station aft_up_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[41]" valueReference="680" description="Edge velocity at heating station fore_lo_x1_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[62]" valueReference="761" description="Edge velocity at heating station aft_up_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[42]" valueReference="681" description="Edge velocity at heating station fore_lo_x1_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[63]" valueReference="762" description="Edge velocity at heating station aft_up_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[43]" valueReference="682" description="Edge velocity at heating station fore_lo_x1_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[64]" valueReference="763" description="Edge velocity at heating station aft_up_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[44]" valueReference="683" description="Edge velocity at heating station fore_lo_x1_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[65]" valueReference="764" description="Edge velocity at heating station aft_up_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[45]" valueReference="684" description="Edge velocity at heating station fore_lo_x2_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[66]" valueReference="765" description="Edge velocity at heating station aft_up_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[46]" valueReference="685" description="Edge velocity at heating station fore_lo_x2_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[67]" valueReference="766" description="Edge velocity at heating station aft_up_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[47]" valueReference="686" description="Edge velocity at heating station fore_lo_x2_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[68]" valueReference="767" description="Edge velocity at heating station aft_up_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[48]" valueReference="687" description="Edge velocity at heating station fore_lo_x2_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[69]" valueReference="768" description="Edge velocity at heating station aft_up_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[49]" valueReference="688" description="Edge velocity at heating station fore_lo_x3_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[70]" valueReference="769" description="Edge velocity at heating station aft_up_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[50]" valueReference="689" description="Edge velocity at heating station fore_lo_x3_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[71]" valueReference="770" description="Edge velocity at heating station aft_up_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[51]" valueReference="690" description="Edge velocity at heating station fore_lo_x3_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[72]" valueReference="771" description="Edge velocity at heating station aft_up_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[52]" valueReference="691" description="Edge velocity at heating station fore_lo_x3_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[73]" valueReference="772" description="Edge velocity at heating station aft_up_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[53]" valueReference="692" description="Edge velocity at heating station fore_lo_x4_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[74]" valueReference="773" description="Edge velocity at heating station aft_up_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[54]" valueReference="693" description="Edge velocity at heating station fore_lo_x4_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[75]" valueReference="774" description="Edge velocity at heating station aft_up_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[55]" valueReference="694" description="Edge velocity at heating station fore_lo_x4_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[76]" valueReference="775" description="Edge velocity at heating station aft_up_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[56]" valueReference="695" description="Edge velocity at heating station fore_lo_x4_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[77]" valueReference="776" description="Edge velocity at heating station aft_up_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[57]" valueReference="696" description="Edge velocity at heating station fore_lo_x5_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[78]" valueReference="777" description="Edge velocity at heating station aft_up_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[58]" valueReference="697" description="Edge velocity at heating station fore_lo_x5_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[79]" valueReference="778" description="Edge velocity at heating station aft_up_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[59]" valueReference="698" description="Edge velocity at heating station fore_lo_x5_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[80]" valueReference="779" description="Edge velocity at heating station aft_up_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[60]" valueReference="699" description="Edge velocity at heating station fore_lo_x5_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[81]" valueReference="780" description="Edge velocity at heating station aft_up_x5_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[61]" valueReference="700" description="Edge velocity at heating station aft_up_x0_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[82]" valueReference="781" description="Edge velocity at heating station aft_up_x5_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[62]" valueReference="701" description="Edge velocity at heating station aft_up_x0_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[83]" valueReference="782" description="Edge velocity at heating station aft_up_x5_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[63]" valueReference="702" description="Edge velocity at heating station aft_up_x0_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[84]" valueReference="783" description="Edge velocity at heating station aft_up_x5_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[64]" valueReference="703" description="Edge velocity at heating station aft_up_x0_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[85]" valueReference="784" description="Edge velocity at heating station aft_ramp_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[65]" valueReference="704" description="Edge velocity at heating station aft_up_x1_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[86]" valueReference="785" description="Edge velocity at heating station aft_ramp_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[66]" valueReference="705" description="Edge velocity at heating station aft_up_x1_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[87]" valueReference="786" description="Edge velocity at heating station aft_ramp_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[67]" valueReference="706" description="Edge velocity at heating station aft_up_x1_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[88]" valueReference="787" description="Edge velocity at heating station aft_ramp_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[68]" valueReference="707" description="Edge velocity at heating station aft_up_x1_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[89]" valueReference="788" description="Edge velocity at heating station aft_ramp_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[69]" valueReference="708" description="Edge velocity at heating station aft_up_x2_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[90]" valueReference="789" description="Edge velocity at heating station aft_ramp_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[70]" valueReference="709" description="Edge velocity at heating station aft_up_x2_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[91]" valueReference="790" description="Edge velocity at heating station aft_ramp_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[71]" valueReference="710" description="Edge velocity at heating station aft_up_x2_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[92]" valueReference="791" description="Edge velocity at heating station aft_ramp_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[72]" valueReference="711" description="Edge velocity at heating station aft_up_x2_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[93]" valueReference="792" description="Edge velocity at heating station aft_ramp_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[73]" valueReference="712" description="Edge velocity at heating station aft_up_x3_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[94]" valueReference="793" description="Edge velocity at heating station aft_ramp_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[74]" valueReference="713" description="Edge velocity at heating station aft_up_x3_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[95]" valueReference="794" description="Edge velocity at heating station aft_ramp_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[75]" valueReference="714" description="Edge velocity at heating station aft_up_x3_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[96]" valueReference="795" description="Edge velocity at heating station aft_ramp_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[76]" valueReference="715" description="Edge velocity at heating station aft_up_x3_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[97]" valueReference="796" description="Edge velocity at heating station aft_ramp_x3_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[77]" valueReference="716" description="Edge velocity at heating station aft_up_x4_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[98]" valueReference="797" description="Edge velocity at heating station aft_ramp_x3_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[78]" valueReference="717" description="Edge velocity at heating station aft_up_x4_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[99]" valueReference="798" description="Edge velocity at heating station aft_ramp_x3_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[79]" valueReference="718" description="Edge velocity at heating station aft_up_x4_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[100]" valueReference="799" description="Edge velocity at heating station aft_ramp_x3_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[80]" valueReference="719" description="Edge velocity at heating station aft_up_x4_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[101]" valueReference="800" description="Edge velocity at heating station aft_ramp_x4_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[81]" valueReference="720" description="Edge velocity at heating station aft_up_x5_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[102]" valueReference="801" description="Edge velocity at heating station aft_ramp_x4_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[82]" valueReference="721" description="Edge velocity at heating station aft_up_x5_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[103]" valueReference="802" description="Edge velocity at heating station aft_ramp_x4_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[83]" valueReference="722" description="Edge velocity at heating station aft_up_x5_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[104]" valueReference="803" description="Edge velocity at heating station aft_ramp_x4_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[84]" valueReference="723" description="Edge velocity at heating station aft_up_x5_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[105]" valueReference="804" description="Edge velocity at heating station cowl_x0_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[85]" valueReference="724" description="Edge velocity at heating station cowl_x0_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[106]" valueReference="805" description="Edge velocity at heating station cowl_x0_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[86]" valueReference="725" description="Edge velocity at heating station cowl_x0_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[107]" valueReference="806" description="Edge velocity at heating station cowl_x0_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[87]" valueReference="726" description="Edge velocity at heating station cowl_x0_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[108]" valueReference="807" description="Edge velocity at heating station cowl_x0_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[88]" valueReference="727" description="Edge velocity at heating station cowl_x0_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[109]" valueReference="808" description="Edge velocity at heating station cowl_x1_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[89]" valueReference="728" description="Edge velocity at heating station cowl_x1_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[110]" valueReference="809" description="Edge velocity at heating station cowl_x1_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[90]" valueReference="729" description="Edge velocity at heating station cowl_x1_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[111]" valueReference="810" description="Edge velocity at heating station cowl_x1_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[91]" valueReference="730" description="Edge velocity at heating station cowl_x1_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[112]" valueReference="811" description="Edge velocity at heating station cowl_x1_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[92]" valueReference="731" description="Edge velocity at heating station cowl_x1_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[113]" valueReference="812" description="Edge velocity at heating station cowl_x2_e0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[93]" valueReference="732" description="Edge velocity at heating station cowl_x2_e0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[114]" valueReference="813" description="Edge velocity at heating station cowl_x2_e1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[94]" valueReference="733" description="Edge velocity at heating station cowl_x2_e1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[115]" valueReference="814" description="Edge velocity at heating station cowl_x2_e2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[95]" valueReference="734" description="Edge velocity at heating station cowl_x2_e2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[116]" valueReference="815" description="Edge velocity at heating station cowl_x2_e3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[96]" valueReference="735" description="Edge velocity at heating station cowl_x2_e3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[117]" valueReference="816" description="Edge velocity at heating station side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[97]" valueReference="736" description="Edge velocity at heating station side_r_x0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[118]" valueReference="817" description="Edge velocity at heating station side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[98]" valueReference="737" description="Edge velocity at heating station side_r_x1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[119]" valueReference="818" description="Edge velocity at heating station side_r_x2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[99]" valueReference="738" description="Edge velocity at heating station side_r_x2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[120]" valueReference="819" description="Edge velocity at heating station side_r_x3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[100]" valueReference="739" description="Edge velocity at heating station side_r_x3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[121]" valueReference="820" description="Edge velocity at heating station side_r_x4" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[101]" valueReference="740" description="Edge velocity at heating station side_r_x4" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[122]" valueReference="821" description="Edge velocity at heating station side_r_x5" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[102]" valueReference="741" description="Edge velocity at heating station side_r_x5" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[123]" valueReference="822" description="Edge velocity at heating station side_r_x6" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[103]" valueReference="742" description="Edge velocity at heating station side_r_x6" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[124]" valueReference="823" description="Edge velocity at heating station side_r_x7" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[104]" valueReference="743" description="Edge velocity at heating station side_r_x7" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[125]" valueReference="824" description="Edge velocity at heating station engine_side_r_x0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[105]" valueReference="744" description="Edge velocity at heating station engine_side_r_x0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[126]" valueReference="825" description="Edge velocity at heating station engine_side_r_x1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[106]" valueReference="745" description="Edge velocity at heating station engine_side_r_x1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[127]" valueReference="826" description="Edge velocity at heating station side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[107]" valueReference="746" description="Edge velocity at heating station side_l_x0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[128]" valueReference="827" description="Edge velocity at heating station side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[108]" valueReference="747" description="Edge velocity at heating station side_l_x1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[129]" valueReference="828" description="Edge velocity at heating station side_l_x2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[109]" valueReference="748" description="Edge velocity at heating station side_l_x2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[130]" valueReference="829" description="Edge velocity at heating station side_l_x3" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[110]" valueReference="749" description="Edge velocity at heating station side_l_x3" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[131]" valueReference="830" description="Edge velocity at heating station side_l_x4" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[111]" valueReference="750" description="Edge velocity at heating station side_l_x4" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[132]" valueReference="831" description="Edge velocity at heating station side_l_x5" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[112]" valueReference="751" description="Edge velocity at heating station side_l_x5" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[133]" valueReference="832" description="Edge velocity at heating station side_l_x6" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[113]" valueReference="752" description="Edge velocity at heating station side_l_x6" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[134]" valueReference="833" description="Edge velocity at heating station side_l_x7" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[114]" valueReference="753" description="Edge velocity at heating station side_l_x7" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[135]" valueReference="834" description="Edge velocity at heating station engine_side_l_x0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[115]" valueReference="754" description="Edge velocity at heating station engine_side_l_x0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[136]" valueReference="835" description="Edge velocity at heating station engine_side_l_x1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[116]" valueReference="755" description="Edge velocity at heating station engine_side_l_x1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[137]" valueReference="836" description="Edge velocity at heating station elevon_l_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[117]" valueReference="756" description="Edge velocity at heating station elevon_l_le_s0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[138]" valueReference="837" description="Edge velocity at heating station elevon_l_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[118]" valueReference="757" description="Edge velocity at heating station elevon_l_p_s0_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[139]" valueReference="838" description="Edge velocity at heating station elevon_l_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[119]" valueReference="758" description="Edge velocity at heating station elevon_l_p_s0_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[140]" valueReference="839" description="Edge velocity at heating station elevon_l_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[120]" valueReference="759" description="Edge velocity at heating station elevon_l_p_s0_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[141]" valueReference="840" description="Edge velocity at heating station elevon_l_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[121]" valueReference="760" description="Edge velocity at heating station elevon_l_n_s0_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[142]" valueReference="841" description="Edge velocity at heating station elevon_l_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[122]" valueReference="761" description="Edge velocity at heating station elevon_l_n_s0_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[143]" valueReference="842" description="Edge velocity at heating station elevon_l_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[123]" valueReference="762" description="Edge velocity at heating station elevon_l_n_s0_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[144]" valueReference="843" description="Edge velocity at heating station elevon_l_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[124]" valueReference="763" description="Edge velocity at heating station elevon_l_le_s1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[145]" valueReference="844" description="Edge velocity at heating station elevon_l_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[125]" valueReference="764" description="Edge velocity at heating station elevon_l_p_s1_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[146]" valueReference="845" description="Edge velocity at heating station elevon_l_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[126]" valueReference="765" description="Edge velocity at heating station elevon_l_p_s1_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[147]" valueReference="846" description="Edge velocity at heating station elevon_l_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[127]" valueReference="766" description="Edge velocity at heating station elevon_l_p_s1_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[148]" valueReference="847" description="Edge velocity at heating station elevon_l_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[128]" valueReference="767" description="Edge velocity at heating station elevon_l_n_s1_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[149]" valueReference="848" description="Edge velocity at heating station elevon_l_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[129]" valueReference="768" description="Edge velocity at heating station elevon_l_n_s1_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[150]" valueReference="849" description="Edge velocity at heating station elevon_l_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[130]" valueReference="769" description="Edge velocity at heating station elevon_l_n_s1_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[151]" valueReference="850" description="Edge velocity at heating station elevon_l_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[131]" valueReference="770" description="Edge velocity at heating station elevon_l_le_s2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[152]" valueReference="851" description="Edge velocity at heating station elevon_l_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[132]" valueReference="771" description="Edge velocity at heating station elevon_l_p_s2_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[153]" valueReference="852" description="Edge velocity at heating station elevon_l_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[133]" valueReference="772" description="Edge velocity at heating station elevon_l_p_s2_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[154]" valueReference="853" description="Edge velocity at heating station elevon_l_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[134]" valueReference="773" description="Edge velocity at heating station elevon_l_p_s2_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[155]" valueReference="854" description="Edge velocity at heating station elevon_l_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[135]" valueReference="774" description="Edge velocity at heating station elevon_l_n_s2_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[156]" valueReference="855" description="Edge velocity at heating station elevon_l_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[136]" valueReference="775" description="Edge velocity at heating station elevon_l_n_s2_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[157]" valueReference="856" description="Edge velocity at heating station elevon_l_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[137]" valueReference="776" description="Edge velocity at heating station elevon_l_n_s2_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[158]" valueReference="857" description="Edge velocity at heating station elevon_r_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[138]" valueReference="777" description="Edge velocity at heating station elevon_r_le_s0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[159]" valueReference="858" description="Edge velocity at heating station elevon_r_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[139]" valueReference="778" description="Edge velocity at heating station elevon_r_p_s0_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[160]" valueReference="859" description="Edge velocity at heating station elevon_r_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[140]" valueReference="779" description="Edge velocity at heating station elevon_r_p_s0_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[161]" valueReference="860" description="Edge velocity at heating station elevon_r_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[141]" valueReference="780" description="Edge velocity at heating station elevon_r_p_s0_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[162]" valueReference="861" description="Edge velocity at heating station elevon_r_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[142]" valueReference="781" description="Edge velocity at heating station elevon_r_n_s0_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[163]" valueReference="862" description="Edge velocity at heating station elevon_r_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[143]" valueReference="782" description="Edge velocity at heating station elevon_r_n_s0_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[164]" valueReference="863" description="Edge velocity at heating station elevon_r_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[144]" valueReference="783" description="Edge velocity at heating station elevon_r_n_s0_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[165]" valueReference="864" description="Edge velocity at heating station elevon_r_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[145]" valueReference="784" description="Edge velocity at heating station elevon_r_le_s1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[166]" valueReference="865" description="Edge velocity at heating station elevon_r_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[146]" valueReference="785" description="Edge velocity at heating station elevon_r_p_s1_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[167]" valueReference="866" description="Edge velocity at heating station elevon_r_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[147]" valueReference="786" description="Edge velocity at heating station elevon_r_p_s1_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[168]" valueReference="867" description="Edge velocity at heating station elevon_r_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[148]" valueReference="787" description="Edge velocity at heating station elevon_r_p_s1_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[169]" valueReference="868" description="Edge velocity at heating station elevon_r_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[149]" valueReference="788" description="Edge velocity at heating station elevon_r_n_s1_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[170]" valueReference="869" description="Edge velocity at heating station elevon_r_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[150]" valueReference="789" description="Edge velocity at heating station elevon_r_n_s1_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[171]" valueReference="870" description="Edge velocity at heating station elevon_r_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[151]" valueReference="790" description="Edge velocity at heating station elevon_r_n_s1_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[172]" valueReference="871" description="Edge velocity at heating station elevon_r_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[152]" valueReference="791" description="Edge velocity at heating station elevon_r_le_s2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[173]" valueReference="872" description="Edge velocity at heating station elevon_r_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[153]" valueReference="792" description="Edge velocity at heating station elevon_r_p_s2_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[174]" valueReference="873" description="Edge velocity at heating station elevon_r_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[154]" valueReference="793" description="Edge velocity at heating station elevon_r_p_s2_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[175]" valueReference="874" description="Edge velocity at heating station elevon_r_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[155]" valueReference="794" description="Edge velocity at heating station elevon_r_p_s2_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[176]" valueReference="875" description="Edge velocity at heating station elevon_r_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[156]" valueReference="795" description="Edge velocity at heating station elevon_r_n_s2_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[177]" valueReference="876" description="Edge velocity at heating station elevon_r_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[157]" valueReference="796" description="Edge velocity at heating station elevon_r_n_s2_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[178]" valueReference="877" description="Edge velocity at heating station elevon_r_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[158]" valueReference="797" description="Edge velocity at heating station elevon_r_n_s2_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[179]" valueReference="878" description="Edge velocity at heating station rudder_l_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[159]" valueReference="798" description="Edge velocity at heating station rudder_l_le_s0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[180]" valueReference="879" description="Edge velocity at heating station rudder_l_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[160]" valueReference="799" description="Edge velocity at heating station rudder_l_p_s0_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[181]" valueReference="880" description="Edge velocity at heating station rudder_l_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[161]" valueReference="800" description="Edge velocity at heating station rudder_l_p_s0_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[182]" valueReference="881" description="Edge velocity at heating station rudder_l_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[162]" valueReference="801" description="Edge velocity at heating station rudder_l_p_s0_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[183]" valueReference="882" description="Edge velocity at heating station rudder_l_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[163]" valueReference="802" description="Edge velocity at heating station rudder_l_n_s0_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[184]" valueReference="883" description="Edge velocity at heating station rudder_l_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[164]" valueReference="803" description="Edge velocity at heating station rudder_l_n_s0_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[185]" valueReference="884" description="Edge velocity at heating station rudder_l_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[165]" valueReference="804" description="Edge velocity at heating station rudder_l_n_s0_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[186]" valueReference="885" description="Edge velocity at heating station rudder_l_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[166]" valueReference="805" description="Edge velocity at heating station rudder_l_le_s1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[187]" valueReference="886" description="Edge velocity at heating station rudder_l_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[167]" valueReference="806" description="Edge velocity at heating station rudder_l_p_s1_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[188]" valueReference="887" description="Edge velocity at heating station rudder_l_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[168]" valueReference="807" description="Edge velocity at heating station rudder_l_p_s1_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[189]" valueReference="888" description="Edge velocity at heating station rudder_l_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[169]" valueReference="808" description="Edge velocity at heating station rudder_l_p_s1_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[190]" valueReference="889" description="Edge velocity at heating station rudder_l_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[170]" valueReference="809" description="Edge velocity at heating station rudder_l_n_s1_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[191]" valueReference="890" description="Edge velocity at heating station rudder_l_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[171]" valueReference="810" description="Edge velocity at heating station rudder_l_n_s1_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[192]" valueReference="891" description="Edge velocity at heating station rudder_l_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[172]" valueReference="811" description="Edge velocity at heating station rudder_l_n_s1_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[193]" valueReference="892" description="Edge velocity at heating station rudder_l_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[173]" valueReference="812" description="Edge velocity at heating station rudder_l_le_s2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[194]" valueReference="893" description="Edge velocity at heating station rudder_l_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[174]" valueReference="813" description="Edge velocity at heating station rudder_l_p_s2_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[195]" valueReference="894" description="Edge velocity at heating station rudder_l_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[175]" valueReference="814" description="Edge velocity at heating station rudder_l_p_s2_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[196]" valueReference="895" description="Edge velocity at heating station rudder_l_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[176]" valueReference="815" description="Edge velocity at heating station rudder_l_p_s2_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[197]" valueReference="896" description="Edge velocity at heating station rudder_l_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[177]" valueReference="816" description="Edge velocity at heating station rudder_l_n_s2_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[198]" valueReference="897" description="Edge velocity at heating station rudder_l_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[178]" valueReference="817" description="Edge velocity at heating station rudder_l_n_s2_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[199]" valueReference="898" description="Edge velocity at heating station rudder_l_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[179]" valueReference="818" description="Edge velocity at heating station rudder_l_n_s2_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[200]" valueReference="899" description="Edge velocity at heating station rudder_r_le_s0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[180]" valueReference="819" description="Edge velocity at heating station rudder_r_le_s0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[201]" valueReference="900" description="Edge velocity at heating station rudder_r_p_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[181]" valueReference="820" description="Edge velocity at heating station rudder_r_p_s0_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[202]" valueReference="901" description="Edge velocity at heating station rudder_r_p_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[182]" valueReference="821" description="Edge velocity at heating station rudder_r_p_s0_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[203]" valueReference="902" description="Edge velocity at heating station rudder_r_p_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[183]" valueReference="822" description="Edge velocity at heating station rudder_r_p_s0_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[204]" valueReference="903" description="Edge velocity at heating station rudder_r_n_s0_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[184]" valueReference="823" description="Edge velocity at heating station rudder_r_n_s0_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[205]" valueReference="904" description="Edge velocity at heating station rudder_r_n_s0_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[185]" valueReference="824" description="Edge velocity at heating station rudder_r_n_s0_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[206]" valueReference="905" description="Edge velocity at heating station rudder_r_n_s0_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[186]" valueReference="825" description="Edge velocity at heating station rudder_r_n_s0_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[207]" valueReference="906" description="Edge velocity at heating station rudder_r_le_s1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[187]" valueReference="826" description="Edge velocity at heating station rudder_r_le_s1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[208]" valueReference="907" description="Edge velocity at heating station rudder_r_p_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[188]" valueReference="827" description="Edge velocity at heating station rudder_r_p_s1_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[209]" valueReference="908" description="Edge velocity at heating station rudder_r_p_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[189]" valueReference="828" description="Edge velocity at heating station rudder_r_p_s1_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[210]" valueReference="909" description="Edge velocity at heating station rudder_r_p_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[190]" valueReference="829" description="Edge velocity at heating station rudder_r_p_s1_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[211]" valueReference="910" description="Edge velocity at heating station rudder_r_n_s1_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[191]" valueReference="830" description="Edge velocity at heating station rudder_r_n_s1_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[212]" valueReference="911" description="Edge velocity at heating station rudder_r_n_s1_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[192]" valueReference="831" description="Edge velocity at heating station rudder_r_n_s1_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[213]" valueReference="912" description="Edge velocity at heating station rudder_r_n_s1_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[193]" valueReference="832" description="Edge velocity at heating station rudder_r_n_s1_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[214]" valueReference="913" description="Edge velocity at heating station rudder_r_le_s2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[194]" valueReference="833" description="Edge velocity at heating station rudder_r_le_s2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[215]" valueReference="914" description="Edge velocity at heating station rudder_r_p_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[195]" valueReference="834" description="Edge velocity at heating station rudder_r_p_s2_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[216]" valueReference="915" description="Edge velocity at heating station rudder_r_p_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[196]" valueReference="835" description="Edge velocity at heating station rudder_r_p_s2_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[217]" valueReference="916" description="Edge velocity at heating station rudder_r_p_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[197]" valueReference="836" description="Edge velocity at heating station rudder_r_p_s2_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[218]" valueReference="917" description="Edge velocity at heating station rudder_r_n_s2_c0" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[198]" valueReference="837" description="Edge velocity at heating station rudder_r_n_s2_c0" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[219]" valueReference="918" description="Edge velocity at heating station rudder_r_n_s2_c1" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[199]" valueReference="838" description="Edge velocity at heating station rudder_r_n_s2_c1" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_e[220]" valueReference="919" description="Edge velocity at heating station rudder_r_n_s2_c2" causality="output" variability="continuous">
+    <ScalarVariable name="V_e[200]" valueReference="839" description="Edge velocity at heating station rudder_r_n_s2_c2" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -3634,86 +3394,6 @@
       <Unknown index="838" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="839" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="840" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="841" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="842" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="843" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="844" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="845" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="846" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="847" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="848" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="849" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="850" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="851" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="852" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="853" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="854" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="855" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="856" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="857" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="858" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="859" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="860" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="861" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="862" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="863" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="864" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="865" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="866" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="867" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="868" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="869" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="870" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="871" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="872" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="873" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="874" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="875" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="876" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="877" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="878" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="879" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="880" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="881" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="882" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="883" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="884" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="885" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="886" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="887" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="888" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="889" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="890" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="891" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="892" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="893" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="894" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="895" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="896" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="897" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="898" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="899" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="900" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="901" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="902" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="903" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="904" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="905" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="906" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="907" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="908" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="909" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="910" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="911" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="912" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="913" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="914" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="915" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="916" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="917" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="918" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="919" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="920" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="25"/>
@@ -4532,86 +4212,6 @@
       <Unknown index="838"/>
       <Unknown index="839"/>
       <Unknown index="840"/>
-      <Unknown index="841"/>
-      <Unknown index="842"/>
-      <Unknown index="843"/>
-      <Unknown index="844"/>
-      <Unknown index="845"/>
-      <Unknown index="846"/>
-      <Unknown index="847"/>
-      <Unknown index="848"/>
-      <Unknown index="849"/>
-      <Unknown index="850"/>
-      <Unknown index="851"/>
-      <Unknown index="852"/>
-      <Unknown index="853"/>
-      <Unknown index="854"/>
-      <Unknown index="855"/>
-      <Unknown index="856"/>
-      <Unknown index="857"/>
-      <Unknown index="858"/>
-      <Unknown index="859"/>
-      <Unknown index="860"/>
-      <Unknown index="861"/>
-      <Unknown index="862"/>
-      <Unknown index="863"/>
-      <Unknown index="864"/>
-      <Unknown index="865"/>
-      <Unknown index="866"/>
-      <Unknown index="867"/>
-      <Unknown index="868"/>
-      <Unknown index="869"/>
-      <Unknown index="870"/>
-      <Unknown index="871"/>
-      <Unknown index="872"/>
-      <Unknown index="873"/>
-      <Unknown index="874"/>
-      <Unknown index="875"/>
-      <Unknown index="876"/>
-      <Unknown index="877"/>
-      <Unknown index="878"/>
-      <Unknown index="879"/>
-      <Unknown index="880"/>
-      <Unknown index="881"/>
-      <Unknown index="882"/>
-      <Unknown index="883"/>
-      <Unknown index="884"/>
-      <Unknown index="885"/>
-      <Unknown index="886"/>
-      <Unknown index="887"/>
-      <Unknown index="888"/>
-      <Unknown index="889"/>
-      <Unknown index="890"/>
-      <Unknown index="891"/>
-      <Unknown index="892"/>
-      <Unknown index="893"/>
-      <Unknown index="894"/>
-      <Unknown index="895"/>
-      <Unknown index="896"/>
-      <Unknown index="897"/>
-      <Unknown index="898"/>
-      <Unknown index="899"/>
-      <Unknown index="900"/>
-      <Unknown index="901"/>
-      <Unknown index="902"/>
-      <Unknown index="903"/>
-      <Unknown index="904"/>
-      <Unknown index="905"/>
-      <Unknown index="906"/>
-      <Unknown index="907"/>
-      <Unknown index="908"/>
-      <Unknown index="909"/>
-      <Unknown index="910"/>
-      <Unknown index="911"/>
-      <Unknown index="912"/>
-      <Unknown index="913"/>
-      <Unknown index="914"/>
-      <Unknown index="915"/>
-      <Unknown index="916"/>
-      <Unknown index="917"/>
-      <Unknown index="918"/>
-      <Unknown index="919"/>
-      <Unknown index="920"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

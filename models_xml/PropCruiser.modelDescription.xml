@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="PropCruiser" guid="{86ae73b8-ca0a-2713-3a59-46617c473f95}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+33a51156098d" description="Thrust of the AFRL ISR cruiser scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
+<fmiModelDescription fmiVersion="2.0" modelName="PropCruiser" guid="{b60d2474-7098-0c6f-747f-a44cb21b35d3}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+6ef84bccb282" description="Thrust of the AFRL ISR cruiser scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="PropCruiser" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -47,7 +47,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+33a51156098d" codeHash="33a51156098d5ee6ee7027d28488d8ba5163e371f9a4b8d58b054ed6181f706c" bundle="hsvlib_33a51156098d" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+6ef84bccb282" codeHash="6ef84bccb2821fffe976024251352013253eb49f2fc51b0e41866dd7a2accc91" bundle="hsvlib_6ef84bccb282" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -90,145 +90,165 @@
     <ScalarVariable name="d_thrust[3]" valueReference="12" description="Direction of the thrust, body axes (normalised by the FMU), component 3" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Mach" valueReference="13" description="Freestream Mach number (the 6-DOF body's Mach; supersonic: a scramjet needs M &gt;= 1)" causality="input" variability="continuous">
+    <ScalarVariable name="ramp_start[1]" valueReference="13" description="Start of the external expansion ramp (the nozzle's aftbody wall), body axes from the centre of gravity, in the x-z plane, component 1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1.550383141762456" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ramp_start[2]" valueReference="14" description="Start of the external expansion ramp (the nozzle's aftbody wall), body axes from the centre of gravity, in the x-z plane, component 2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ramp_start[3]" valueReference="15" description="Start of the external expansion ramp (the nozzle's aftbody wall), body axes from the centre of gravity, in the x-z plane, component 3" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.09300804498403" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ramp_end[1]" valueReference="16" description="End of the expansion ramp, the nozzle exit, body axes from the centre of gravity, in the x-z plane, component 1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-13.70038314176245" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ramp_end[2]" valueReference="17" description="End of the expansion ramp, the nozzle exit, body axes from the centre of gravity, in the x-z plane, component 2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ramp_end[3]" valueReference="18" description="End of the expansion ramp, the nozzle exit, body axes from the centre of gravity, in the x-z plane, component 3" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1.887263052004835" unit="m" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ramp_width" valueReference="19" description="Width of the expansion ramp" causality="parameter" variability="fixed" initial="exact">
+      <Real start="6" unit="m" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ramp_area_ratio" valueReference="20" description="Nozzle flow area over the combustor's at the ramp's start, A/A3" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3" min="1.0" max="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Mach" valueReference="21" description="Freestream Mach number (the 6-DOF body's Mach; supersonic: a scramjet needs M &gt;= 1)" causality="input" variability="continuous">
       <Real start="6" min="1.0" max="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="p_inf" valueReference="14" description="Freestream static pressure (the 6-DOF body's p_inf)" causality="input" variability="continuous">
+    <ScalarVariable name="p_inf" valueReference="22" description="Freestream static pressure (the 6-DOF body's p_inf)" causality="input" variability="continuous">
       <Real start="3520.85" unit="Pa" min="0.0" max="200000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="T_inf" valueReference="15" description="Freestream static temperature (the 6-DOF body's T_inf)" causality="input" variability="continuous">
+    <ScalarVariable name="T_inf" valueReference="23" description="Freestream static temperature (the 6-DOF body's T_inf)" causality="input" variability="continuous">
       <Real start="219.47" unit="K" min="1.0" max="3000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha" valueReference="16" description="Angle of attack (the 6-DOF body's alpha)" causality="input" variability="continuous">
+    <ScalarVariable name="alpha" valueReference="24" description="Angle of attack (the 6-DOF body's alpha)" causality="input" variability="continuous">
       <Real start="0.0482" unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="phi" valueReference="17" description="Fuel equivalence ratio (0: fuel off, 1: stoichiometric)" causality="input" variability="continuous">
+    <ScalarVariable name="phi" valueReference="25" description="Fuel equivalence ratio (0: fuel off, 1: stoichiometric)" causality="input" variability="continuous">
       <Real start="0" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="A_d" valueReference="18" description="Diffuser area ratio A2/A1 (2.121)" causality="input" variability="continuous">
+    <ScalarVariable name="A_d" valueReference="26" description="Diffuser area ratio A2/A1 (2.121)" causality="input" variability="continuous">
       <Real start="0.5" min="0.05" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[1]" valueReference="19" description="Thrust force, body axes, component 1" causality="output" variability="continuous">
+    <ScalarVariable name="F[1]" valueReference="27" description="Thrust force, body axes, component 1" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F[2]" valueReference="20" description="Thrust force, body axes, component 2" causality="output" variability="continuous">
+    <ScalarVariable name="F[2]" valueReference="28" description="Thrust force, body axes, component 2" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F[3]" valueReference="21" description="Thrust force, body axes, component 3" causality="output" variability="continuous">
+    <ScalarVariable name="F[3]" valueReference="29" description="Thrust force, body axes, component 3" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="M[1]" valueReference="22" description="Moment of the thrust about the centre of gravity (r_thrust x F), body axes, component 1" causality="output" variability="continuous">
+    <ScalarVariable name="M[1]" valueReference="30" description="Moment of the thrust about the centre of gravity (r_thrust x F), body axes, component 1" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="M[2]" valueReference="23" description="Moment of the thrust about the centre of gravity (r_thrust x F), body axes, component 2" causality="output" variability="continuous">
+    <ScalarVariable name="M[2]" valueReference="31" description="Moment of the thrust about the centre of gravity (r_thrust x F), body axes, component 2" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="M[3]" valueReference="24" description="Moment of the thrust about the centre of gravity (r_thrust x F), body axes, component 3" causality="output" variability="continuous">
+    <ScalarVariable name="M[3]" valueReference="32" description="Moment of the thrust about the centre of gravity (r_thrust x F), body axes, component 3" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust" valueReference="25" description="Thrust along d_thrust, F^P of (2.126) (0 when unstarted; negative: net drag)" causality="output" variability="continuous">
+    <ScalarVariable name="thrust" valueReference="33" description="Thrust along d_thrust, F^P of (2.126) (0 when unstarted; negative: net drag)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="m_air" valueReference="26" description="Air mass flow through the engine (0 when unstarted)" causality="output" variability="continuous">
+    <ScalarVariable name="m_air" valueReference="34" description="Air mass flow through the engine (0 when unstarted)" causality="output" variability="continuous">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="m_fuel" valueReference="27" description="Hydrogen mass flow burnt, f_st min(phi, phi_choke) m_air" causality="output" variability="continuous">
+    <ScalarVariable name="m_fuel" valueReference="35" description="Hydrogen mass flow burnt, f_st min(phi, phi_choke) m_air" causality="output" variability="continuous">
       <Real unit="kg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="Mach_1" valueReference="28" description="Mach number at station 1, inlet (behind the ramp and cowl shocks) (0: not reached, unstarted)" causality="output" variability="continuous">
+    <ScalarVariable name="Mach_1" valueReference="36" description="Mach number at station 1, inlet (behind the ramp and cowl shocks) (0: not reached, unstarted)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="p_1" valueReference="29" description="Static pressure at station 1, inlet (behind the ramp and cowl shocks)" causality="output" variability="continuous">
+    <ScalarVariable name="p_1" valueReference="37" description="Static pressure at station 1, inlet (behind the ramp and cowl shocks)" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="T_1" valueReference="30" description="Static temperature at station 1, inlet (behind the ramp and cowl shocks)" causality="output" variability="continuous">
+    <ScalarVariable name="T_1" valueReference="38" description="Static temperature at station 1, inlet (behind the ramp and cowl shocks)" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="Mach_2" valueReference="31" description="Mach number at station 2, diffuser exit (0: not reached, unstarted)" causality="output" variability="continuous">
+    <ScalarVariable name="Mach_2" valueReference="39" description="Mach number at station 2, diffuser exit (0: not reached, unstarted)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="p_2" valueReference="32" description="Static pressure at station 2, diffuser exit" causality="output" variability="continuous">
+    <ScalarVariable name="p_2" valueReference="40" description="Static pressure at station 2, diffuser exit" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="T_2" valueReference="33" description="Static temperature at station 2, diffuser exit" causality="output" variability="continuous">
+    <ScalarVariable name="T_2" valueReference="41" description="Static temperature at station 2, diffuser exit" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="Mach_3" valueReference="34" description="Mach number at station 3, combustor exit (0: not reached, unstarted)" causality="output" variability="continuous">
+    <ScalarVariable name="Mach_3" valueReference="42" description="Mach number at station 3, combustor exit (0: not reached, unstarted)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="p_3" valueReference="35" description="Static pressure at station 3, combustor exit" causality="output" variability="continuous">
+    <ScalarVariable name="p_3" valueReference="43" description="Static pressure at station 3, combustor exit" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="T_3" valueReference="36" description="Static temperature at station 3, combustor exit" causality="output" variability="continuous">
+    <ScalarVariable name="T_3" valueReference="44" description="Static temperature at station 3, combustor exit" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="Mach_e" valueReference="37" description="Mach number at station e, nozzle exit (0: not reached, unstarted)" causality="output" variability="continuous">
+    <ScalarVariable name="Mach_e" valueReference="45" description="Mach number at station e, nozzle exit (0: not reached, unstarted)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="p_e" valueReference="38" description="Static pressure at station e, nozzle exit" causality="output" variability="continuous">
+    <ScalarVariable name="p_e" valueReference="46" description="Static pressure at station e, nozzle exit" causality="output" variability="continuous">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="T_e" valueReference="39" description="Static temperature at station e, nozzle exit" causality="output" variability="continuous">
+    <ScalarVariable name="T_e" valueReference="47" description="Static temperature at station e, nozzle exit" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T0_2" valueReference="40" description="Total temperature at the combustor entry" causality="output" variability="continuous">
+    <ScalarVariable name="T0_2" valueReference="48" description="Total temperature at the combustor entry" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="T0_3" valueReference="41" description="Total temperature at the combustor exit" causality="output" variability="continuous">
+    <ScalarVariable name="T0_3" valueReference="49" description="Total temperature at the combustor exit" causality="output" variability="continuous">
       <Real unit="K"/>
     </ScalarVariable>
-    <ScalarVariable name="u_e" valueReference="42" description="Velocity at the nozzle exit" causality="output" variability="continuous">
+    <ScalarVariable name="u_e" valueReference="50" description="Velocity at the nozzle exit" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_choke" valueReference="43" description="Equivalence ratio that thermally chokes the combustor at this flight condition (0 when the inlet or diffuser is unstarted, 1000 when none does)" causality="output" variability="continuous">
+    <ScalarVariable name="phi_choke" valueReference="51" description="Equivalence ratio that thermally chokes the combustor at this flight condition (0 when the inlet or diffuser is unstarted, 1000 when none does)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="started" valueReference="44" description="1: started (supersonic throughout); 0: unstarted" causality="output" variability="continuous">
+    <ScalarVariable name="ramp_lift" valueReference="52" description="Exhaust pressure force on the expansion ramp normal to the thrust, upward (-z) positive (in F and M)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="started" valueReference="53" description="1: started (supersonic throughout); 0: unstarted" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="choked" valueReference="45" description="1: the combustor is thermally choked (phi &gt;= phi_choke, heat addition limited to it)" causality="output" variability="continuous">
+    <ScalarVariable name="choked" valueReference="54" description="1: the combustor is thermally choked (phi &gt;= phi_choke, heat addition limited to it)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="21" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="22" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="23" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="24" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="25" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="26" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="27" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="28" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="29" dependencies="14 15 16 17" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="14 15 16 17" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="31" dependencies="14 15 16 17" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="14 15 16 17 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="14 15 16 17 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="14 15 16 17 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="41" dependencies="14 15 16 17 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="14 15 16 17 19" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="46" dependencies="14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="22 23 24 25" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="22 23 24 25" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="22 23 24 25" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="22 23 24 25 27" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="22 23 24 25 27" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="22 23 24 25 27" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="22 23 24 25 27" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="22 23 24 25 27" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
@@ -248,6 +268,15 @@
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -19,7 +19,9 @@ a sharp trailing edge, a two-ramp forebody underside up to the cowl lip, a full-
 (inlet capture face, flat cowl, nozzle exit face) and a straight expansion ramp from the nozzle
 exit up to the trailing edge.  The capture face and the nozzle exit face close the OML; they are
 flow-through faces (the propulsion model owns them) and are tagged ``inlet`` and
-``nozzle_exit`` so that aerodynamics can leave them out.
+``nozzle_exit`` so that aerodynamics can leave them out; so is the expansion ramp, tagged
+``nozzle_ramp``: it is the nozzle's aftbody wall, wetted by the exhaust, not by the freestream
+(seed 5.1), and the propulsion model carries its load (builders/propulsion_datasets.py).
 
 Coordinates: **body axes**, x forward, y right, z down, origin at the leading edge (nose line)
 on the plane of symmetry; the body x axis is parallel to the engine cowl (thrust line).  A point
@@ -36,7 +38,7 @@ from .mesh import PanelMesh, Station
 from .triangulation import GridAssembler, snap_edges
 from ..structures.plate import CRUISER_CONTROL_SURFACE as _CS, cruiser_hinge_from_le
 
-__all__ = ["cruiser_mesh", "SEED", "CHOICES", "profile", "COMPONENTS"]
+__all__ = ["cruiser_mesh", "SEED", "CHOICES", "profile", "COMPONENTS", "centre_of_gravity"]
 
 SEED = {
     "forebody_length": (15.2, "m", "Table 5.1 L_fore"),
@@ -114,10 +116,10 @@ CHOICES = {
 
 #: component datasets (one aero FMU each) as lists of groups
 COMPONENTS = {
-    "body": ["forebody", "aftbody", "engine", "inlet", "nozzle_exit"],
+    "body": ["forebody", "aftbody", "engine", "inlet", "nozzle_exit", "nozzle_ramp"],
     "elevon_l": ["elevon_l"], "elevon_r": ["elevon_r"],
     "rudder_l": ["rudder_l"], "rudder_r": ["rudder_r"],
-    "vehicle": ["forebody", "aftbody", "engine", "inlet", "nozzle_exit",
+    "vehicle": ["forebody", "aftbody", "engine", "inlet", "nozzle_exit", "nozzle_ramp",
                 "elevon_l", "elevon_r", "rudder_l", "rudder_r"],
 }
 
@@ -167,6 +169,16 @@ def _z_low_main(x, P):
     return np.where(x >= P["L"], _z_up(P["L"], P), z)
 
 
+def centre_of_gravity() -> tuple:
+    """The estimated centre of gravity in body axes (CHOICES ``moment_reference``): x from
+    Table 5.1's mass per length, z at mid-height of the section there; the aero datasets'
+    moment reference, the 6-DOF body's origin and the propulsion FMU's lever arms."""
+    P = profile()
+    x_cg = P["x_cg"]
+    z_cg = 0.5 * (float(_z_low_main(x_cg, P)) + _z_up(x_cg, P))
+    return tuple(float(c) for c in _to_body(x_cg, 0.0, z_cg))
+
+
 def _to_body(xn, y, zu):
     """(x_nose aft, y right, z up) -> body axes (x forward, y right, z down)."""
     return np.stack(np.broadcast_arrays(-np.asarray(xn, float), np.asarray(y, float),
@@ -203,7 +215,8 @@ def cruiser_mesh(n_panels_target: int = 20000) -> PanelMesh:
 
     Groups: ``forebody`` and ``aftbody`` (upper surface, underside ramps and side walls ahead of
     and behind the 15.2 m joint), ``engine`` (cowl and engine side walls), ``inlet`` (capture
-    face) and ``nozzle_exit`` (exit face) -- both flow-through closures --, ``elevon_l``,
+    face) and ``nozzle_exit`` (exit face) -- both flow-through closures --, ``nozzle_ramp``
+    (the expansion ramp behind the nozzle exit, wetted by the exhaust), ``elevon_l``,
     ``elevon_r``, ``rudder_l``, ``rudder_r``.  Hinges for the four surfaces (spanwise axes
     through the planform area centroid; positive deflection right-handed about the axis; both
     elevon axes point to +y, so positive is trailing edge down on either side; both rudder
@@ -265,7 +278,7 @@ def cruiser_mesh(n_panels_target: int = 20000) -> PanelMesh:
     NX = len(X) - 1
     surf((0, NX), lambda x: _z_up(x, P), "forebody", "aftbody", 0, col)             # upper
     surf((0, i_f), lambda x: _z_low_main(x, P), "forebody", "aftbody", 1, col)       # ramps
-    surf((i_e, NX), lambda x: _z_low_main(x, P), "aftbody", "aftbody", 2, col)       # expansion ramp
+    surf((i_e, NX), lambda x: _z_low_main(x, P), "nozzle_ramp", "nozzle_ramp", 2, col)  # exp. ramp
     surf((i_f, i_e), lambda x: np.full_like(x, P["z_c"]), "engine", "engine", 3, col)  # cowl
     # inlet capture face and nozzle exit face: (Y, rows from the cowl up)
     zeta = np.linspace(0.0, 1.0, m + 1)
@@ -409,7 +422,6 @@ def cruiser_mesh(n_panels_target: int = 20000) -> PanelMesh:
     mesh.stations = stations
 
     x_cg = P["x_cg"]
-    z_cg = 0.5 * (float(_z_low_main(x_cg, P)) + _z_up(x_cg, P))
     tip = float(np.abs(mesh.vertices[np.unique(mesh.triangles[groups["elevon_r"]])][:, 1]).max())
     mesh.reference = {
         "vehicle": "AFRL ISR cruiser (seed section 5.1)",
@@ -421,7 +433,7 @@ def cruiser_mesh(n_panels_target: int = 20000) -> PanelMesh:
         "length_is": "body length, forebody + aftbody 15.2 + 15.2 m (seed Table 5.1)",
         "span": 2.0 * tip,
         "span_is": "elevon tip to elevon tip",
-        "moment_point": _to_body(x_cg, 0.0, z_cg).tolist(),
+        "moment_point": list(centre_of_gravity()),
         "moment_point_is": ("estimated centre of gravity: x from Table 5.1's mass per length (%.3f m aft of the "
                             "nose), z at mid-height of the section there" % x_cg),
         "hinge_sign": ("positive deflection = right-handed rotation about the hinge axis: elevon axes +y "

@@ -13,7 +13,15 @@ The flow path of seed Figure 2.11 (Bolender and Doman, the seed's ref. 27), stat
   ratio phi: the total-temperature ratio (2.122), the Rayleigh-line exit Mach number (2.123),
   pressure (2.124) and temperature (2.125);
 * **nozzle, 3 -> e**: isentropic, area ratio A_n = Ae/A3, (2.121) again;
-* **thrust** along the engine axis from the momentum balance (2.126).
+* **thrust** along the engine axis from the momentum balance (2.126);
+* **expansion ramp**: where the nozzle is the vehicle's aftbody (the cruiser, seed 5.1: "the
+  combustion products are exhausted ... onto an expansion ramp comprising the aft body. As the
+  combusted flow expands outward into the freestream, it presses against the expansion ramp and
+  provides lift for the aft body"; 5.1.3: the nozzle provides "thrust and lift"), the exhaust's
+  pressure on the ramp, :func:`expansion_ramp_load`: the same 1-D isentropic nozzle evaluated
+  along the ramp. (2.126) holds the axial part of that pressure already (the momentum balance
+  of the whole flow path); the part normal to the engine axis, the aftbody lift, is the ramp
+  load.
 
 States, not failures (every result is finite; the flags say which applies):
 
@@ -65,7 +73,7 @@ __all__ = [
     "supersonic_mach_from_area_ratio", "isentropic_duct", "rayleigh_parameter",
     "choking_total_temperature_ratio", "combustor_total_temperature_ratio",
     "choking_equivalence_ratio", "rayleigh_exit_mach", "InletConditions", "inlet_conditions",
-    "scramjet",
+    "scramjet", "RampLoad", "expansion_ramp_load",
 ]
 
 #: gas constant of air, J/(kg K): the 1976 U.S. Standard Atmosphere's R* / M0 (287.05)
@@ -494,3 +502,75 @@ def scramjet(engine: Engine, mach, p_inf, T_inf, alpha, phi,
     return ScramjetState(keep(thrust), keep(m_air), keep(f * m_air), mach_st, p_st, T_st,
                          np.stack([duct(T02), keep(T03)]), keep(u_e),
                          np.broadcast_to(a_e, shape).copy(), duct(phi_star), ok, ok & choked)
+
+
+# ---------------------------------------------------------------------------- expansion ramp
+
+
+def _simpson_weights(n: int) -> np.ndarray:
+    """Composite Simpson weights on ``n`` (odd, >= 3) equal intervals of [0, 1]."""
+    if n < 3 or n % 2 == 0:
+        raise ValueError(f"Simpson's rule needs an odd number of points >= 3; got {n!r}")
+    wts = np.full(n, 2.0)
+    wts[1::2] = 4.0
+    wts[0] = wts[-1] = 1.0
+    return wts / (3.0 * (n - 1))
+
+
+class RampLoad(NamedTuple):
+    """The exhaust's load on an external expansion ramp (body axes)."""
+
+    force: np.ndarray     #: (..., 3) N: the pressure force normal to the engine axis
+    moment: np.ndarray    #: (..., 3) N m: its moment about the origin of ``start`` and ``end``
+    p_start: np.ndarray   #: static pressure at the ramp's start, Pa (0 when unstarted)
+    p_end: np.ndarray     #: at its end, the nozzle exit: the state's p_e
+
+
+def expansion_ramp_load(engine: Engine, state: ScramjetState, p_inf, start, end, width,
+                        area_ratio_start, axis=(1.0, 0.0, 0.0), n: int = 201) -> RampLoad:
+    """Load of the exhaust on a straight external expansion ramp, the aftbody wall of the
+    nozzle (seed 5.1, 5.1.3; see the module notes).
+
+    The ramp runs from ``start`` to ``end`` (points in the x-z plane of body axes, the end at the
+    nozzle exit e), ``width`` wide; the exhaust is on its +z side (below it, z down) and the
+    nozzle's other wall is the cowl line, parallel to the engine axis, so the flow area grows
+    linearly along the ramp: A/A3 from ``area_ratio_start`` at the start to the engine's
+    ``nozzle_area_ratio`` at the end. The pressure along it is that of the 1-D isentropic
+    nozzle, (2.121) and the isentropic ratios from station 3 (so it ends at p_e of ``state``).
+    Its gauge pressure p - p_inf pushes the wall along the normal away from the exhaust; the
+    part along ``axis`` (the engine axis, of unit length) is in the thrust (2.126) and is left
+    out. Composite Simpson rule on ``n`` (odd) points: the pressure is smooth along the ramp
+    but falls steeply near its start, where the trapezoidal rule on 201 points is 7e-5 off. An
+    unstarted engine has no exhaust: zero load. ``state`` may be an array of states (the
+    result broadcasts over it); ``start``, ``end`` and ``axis`` are single points."""
+    p0, p1 = (_finite(x, name).reshape(3) for x, name in ((start, "start"), (end, "end")))
+    d = _finite(axis, "axis").reshape(3)
+    w = float(_at_least(width, "width", 0.0))
+    ar0 = float(_at_least(area_ratio_start, "area_ratio_start", 1.0))
+    a_n = float(engine.nozzle_area_ratio)
+    if ar0 > a_n:
+        raise ValueError(f"area_ratio_start must be <= the nozzle area ratio {a_n!r}; got {ar0!r}")
+    if abs(p0[1]) > 0.0 or abs(p1[1]) > 0.0 or not np.linalg.norm(p1 - p0) > 0.0:
+        raise ValueError(f"the ramp must be a segment in the x-z plane; got {p0} to {p1}")
+    g = float(engine.gamma)
+    t = (p1 - p0) / np.linalg.norm(p1 - p0)
+    normal = np.array([-t[2], 0.0, t[0]])
+    normal = normal if normal[2] < 0.0 else -normal            # away from the exhaust (-z)
+    s = np.linspace(0.0, 1.0, n)
+    points = p0 + s[:, None] * (p1 - p0)                       # (n, 3)
+    ok = np.asarray(state.started, dtype=bool)
+    m3 = np.where(ok, state.mach[2], 2.0)[..., None]           # a stand-in where unstarted
+    ratio = (ar0 + s * (a_n - ar0)) * _area_ratio_kernel(m3, g)
+    mach = _supersonic_mach_kernel(np.maximum(ratio, 1.0), np.full(ratio.shape, g))
+    p = np.where(ok[..., None], state.p[2][..., None] * _static_ratios(m3, mach, g)[1], 0.0)
+    gauge = np.where(ok[..., None], p - np.asarray(p_inf, dtype=float)[..., None], 0.0)
+    length = float(np.linalg.norm(p1 - p0))
+    weights = _simpson_weights(n) * length * w
+    f_n = gauge @ weights                                      # along the normal
+    arm = (gauge * s) @ weights                                # first moment in s
+    normal_perp = normal - np.dot(normal, d) * d
+    force = f_n[..., None] * normal_perp
+    # the resultant acts at start + (arm / f_n)(end - start): sum of r x f over the ramp
+    moment = (np.cross(p0, normal_perp) * f_n[..., None]
+              + np.cross(p1 - p0, normal_perp) * arm[..., None])
+    return RampLoad(force, moment, p[..., 0], p[..., -1])

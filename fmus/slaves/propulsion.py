@@ -11,6 +11,10 @@ fuel is hydrogen (:data:`..physics.scramjet.HYDROGEN`, the seed names hydrogen o
 The thrust F^P (2.126) acts along the unit vector ``d_thrust`` through the point ``r_thrust``
 (body axes, from the centre of gravity): the outputs ``F`` and ``M = r_thrust x F`` are the load
 about the centre of gravity, so they connect to a 6-DOF load port whose application point is 0.
+An engine whose nozzle is the vehicle's aftbody (``ENGINE["ramp_width"]``, the cruiser) has the
+parameters ``ramp_start``, ``ramp_end``, ``ramp_width`` and ``ramp_area_ratio`` and the output
+``ramp_lift``: ``F`` and ``M`` then hold the exhaust's pressure on the expansion ramp too
+(:func:`..physics.scramjet.expansion_ramp_load`, its part normal to the thrust; seed 5.1).
 Unstart and thermal choking are states, reported by the 0/1 outputs ``started`` and ``choked``
 (thrust 0 when unstarted; heat addition limited to the choking value when choked), never NaN.
 All outputs are algebraic in the inputs (computed when read after the inputs changed); each
@@ -69,6 +73,7 @@ class Scramjet(HsvSlave):
                                    "gravity")
         self.k_d = vec("d_thrust", 3, "parameter", eng["d_thrust"], unit="1", min=-1.0, max=1.0,
                        description="Direction of the thrust, body axes (normalised by the FMU)")
+        self.k_ramp = self._ramp_parameters(eng) if eng.get("ramp_width") else None
         # --- inputs
         self.k_mach = real("Mach", "input", _MACH0, min=1.0, max=MACH_MAX,
                            description="Freestream Mach number (the 6-DOF body's Mach; "
@@ -117,11 +122,37 @@ class Scramjet(HsvSlave):
                              "Equivalence ratio that thermally chokes the combustor at this "
                              "flight condition (0 when the inlet or diffuser is unstarted, "
                              f"{PHI_CHOKE_CAP:g} when none does)")
+        if self.k_ramp is not None:
+            self.o_ramp_lift = out("ramp_lift", "N", every,
+                                   "Exhaust pressure force on the expansion ramp normal to the "
+                                   "thrust, upward (-z) positive (in F and M)")
         self.o_started = out("started", "1", every, "1: started (supersonic throughout); 0: "
                                                     "unstarted")
         self.o_choked = out("choked", "1", every, "1: the combustor is thermally choked (phi >= "
                                                   "phi_choke, heat addition limited to it)")
         self.freeze_interface()
+
+    def _ramp_parameters(self, eng: dict) -> tuple:
+        """The expansion ramp's parameters (start, end, width, A/A3 at the start)."""
+        vec = self.real_vector
+        where = "body axes from the centre of gravity, in the x-z plane"
+        start = vec("ramp_start", 3, "parameter", eng["ramp_start"], unit="m", min=-1e3, max=1e3,
+                    description=f"Start of the external expansion ramp (the nozzle's aftbody "
+                                f"wall), {where}")
+        end = vec("ramp_end", 3, "parameter", eng["ramp_end"], unit="m", min=-1e3, max=1e3,
+                  description=f"End of the expansion ramp, the nozzle exit, {where}")
+        width = self.real("ramp_width", "parameter", eng["ramp_width"], unit="m", min=0.0,
+                          max=1e2, description="Width of the expansion ramp")
+        ratio = self.real("ramp_area_ratio", "parameter", eng["ramp_area_ratio"], unit="1",
+                          min=1.0, max=1e3, description="Nozzle flow area over the combustor's "
+                                                        "at the ramp's start, A/A3")
+        return start, end, width, ratio
+
+    def _ramp_load(self, s: sj.ScramjetState, direction: np.ndarray):
+        start, end, width, ratio = self.k_ramp
+        r = self.r
+        return sj.expansion_ramp_load(self._engine(), s, float(r[self.k_p]), r[start], r[end],
+                                      float(r[width]), float(r[ratio]), direction)
 
     # ---------------------------------------------------------------- FMI
     def _engine(self) -> sj.Engine:
@@ -152,9 +183,18 @@ class Scramjet(HsvSlave):
                             float(r[self.k_T]), float(r[self.k_alpha]), float(r[self.k_phi]))
         except ValueError as e:
             raise FmuInputError(f"scramjet: {e}; caused by input {self.suspects()}") from None
-        F = float(s.thrust) * self._direction()
+        d = self._direction()
+        F = float(s.thrust) * d
+        M = np.cross(r[self.k_r], F)
+        if self.k_ramp is not None:
+            try:
+                ramp = self._ramp_load(s, d)
+            except ValueError as e:
+                raise FmuInputError(f"expansion ramp: {e}") from None
+            F, M = F + ramp.force, M + ramp.moment
+            r[self.o_ramp_lift] = -float(ramp.force[2])
         r[self.o_F] = F
-        r[self.o_M] = np.cross(r[self.k_r], F)
+        r[self.o_M] = M
         r[self.o_thrust], r[self.o_mair], r[self.o_mfuel] = s.thrust, s.m_air, s.m_fuel
         for j, (name, _) in enumerate(STATIONS):
             r[self.o_station[name]] = (s.mach[j], s.p[j], s.T[j])

@@ -26,7 +26,7 @@ C_ROOT, C_TIP, SWEEP = 0.864, 0.304, math.radians(67.3)
 SHAFT_X, SHAFT_FROM_LE = 3.2, 0.518
 
 IC3X_GROUPS = {"nose", "body", "base", "fin1", "fin2", "fin3", "fin4"}
-CRUISER_GROUPS = {"forebody", "aftbody", "engine", "inlet", "nozzle_exit",
+CRUISER_GROUPS = {"forebody", "aftbody", "engine", "inlet", "nozzle_exit", "nozzle_ramp",
                   "elevon_l", "elevon_r", "rudder_l", "rudder_r"}
 
 
@@ -92,7 +92,8 @@ def test_closed_and_outward(all_meshes, vehicle, n):
     assert m.volume() > 0
     # every closed shell (component) on its own has positive volume
     shells = [["nose", "body", "base"], ["fin1"], ["fin2"], ["fin3"], ["fin4"]] if vehicle == "ic3x" else \
-        [["forebody", "aftbody", "engine", "inlet", "nozzle_exit"], ["elevon_l"], ["elevon_r"],
+        [["forebody", "aftbody", "engine", "inlet", "nozzle_exit", "nozzle_ramp"], ["elevon_l"],
+         ["elevon_r"],
          ["rudder_l"], ["rudder_r"]]
     used = []
     for groups in shells:

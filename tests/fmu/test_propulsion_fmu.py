@@ -30,12 +30,26 @@ FLIGHT = {"Mach": CRUISE["mach"], "p_inf": ATM.p, "T_inf": ATM.T, "alpha": ALPHA
 STATION_NAMES = [f"{q}_{s}" for s in ("1", "2", "3", "e") for q in ("Mach", "p", "T")]
 
 
-def _physics(vehicle: str, inputs: dict) -> sj.ScramjetState:
+def _engine(vehicle: str, inputs: dict) -> sj.Engine:
     e = pd.engine(vehicle)
-    engine = sj.Engine(e["ramps"], e["inlet_height"] * e["inlet_width"],
-                       inputs.get("A_d", e["A_d"]), e["nozzle_area_ratio"], e["eta_c"])
-    return sj.scramjet(engine, inputs["Mach"], inputs["p_inf"], inputs["T_inf"],
-                       inputs["alpha"], inputs["phi"])
+    return sj.Engine(e["ramps"], e["inlet_height"] * e["inlet_width"],
+                     inputs.get("A_d", e["A_d"]), e["nozzle_area_ratio"], e["eta_c"])
+
+
+def _physics(vehicle: str, inputs: dict) -> sj.ScramjetState:
+    return sj.scramjet(_engine(vehicle, inputs), inputs["Mach"], inputs["p_inf"],
+                       inputs["T_inf"], inputs["alpha"], inputs["phi"])
+
+
+def _ramp(vehicle: str, inputs: dict, s: sj.ScramjetState):
+    """(force, moment) of the exhaust on the expansion ramp (zero: the IC3X has none)."""
+    e = pd.engine(vehicle)
+    if "ramp_width" not in e:
+        return np.zeros(3), np.zeros(3)
+    load = sj.expansion_ramp_load(_engine(vehicle, inputs), s, inputs["p_inf"], e["ramp_start"],
+                                  e["ramp_end"], e["ramp_width"], e["ramp_area_ratio"],
+                                  e["d_thrust"])
+    return load.force, load.moment
 
 
 @pytest.mark.parametrize("name", sorted(NAMES))
@@ -56,19 +70,28 @@ def test_standalone_outputs_equal_the_physics_function(built, name, phi):
                                [s.thrust, s.m_air, s.m_fuel, s.phi_choke], rtol=1e-14)
     np.testing.assert_allclose([out[n] for n in STATION_NAMES],
                                np.stack([s.mach, s.p, s.T], axis=1).ravel(), rtol=1e-14)
-    np.testing.assert_allclose(F, thrust * np.array(e["d_thrust"]), rtol=1e-15)
-    np.testing.assert_allclose(M, np.cross(e["r_thrust"], F), rtol=1e-14, atol=1e-12)
+    ramp_F, ramp_M = _ramp(NAMES[name], inputs, s)
+    F_thrust = thrust * np.array(e["d_thrust"])
+    np.testing.assert_allclose(F, F_thrust + ramp_F, rtol=1e-14, atol=1e-9)
+    np.testing.assert_allclose(M, np.cross(e["r_thrust"], F_thrust) + ramp_M, rtol=1e-13,
+                               atol=1e-9)
     assert started == 1.0 and choked == float(phi >= phi_star)
 
 
 def test_cruiser_thrust_below_the_centre_of_gravity_pitches_nose_up(built):
     """The cruiser's thrust line runs through its nozzle exit, 1.54 m below the centre of
-    gravity (z down): positive thrust gives a positive (nose-up) pitching moment."""
+    gravity (z down): positive thrust gives a positive (nose-up) pitching moment; the exhaust's
+    lift on the expansion ramp behind the centre of gravity a negative one (seed 5.1)."""
+    inputs = {**FLIGHT, "phi": 0.25}
     with Instance(built["PropCruiser"]) as inst:
         inst.initialize()
-        inst.set({**FLIGHT, "phi": 0.25})
-        thrust, m_y = inst.get(["thrust", "M[2]"])
-    assert thrust > 0.0 and m_y == pytest.approx(pd.engine("cruiser")["r_thrust"][2] * thrust)
+        inst.set(inputs)
+        thrust, m_y, f_z, lift = inst.get(["thrust", "M[2]", "F[3]", "ramp_lift"])
+    ramp_F, ramp_M = _ramp("cruiser", inputs, _physics("cruiser", inputs))
+    assert thrust > 0.0 and lift > 0.0 and ramp_M[1] < 0.0
+    assert f_z == pytest.approx(-lift, rel=1e-14) and lift == pytest.approx(-ramp_F[2], rel=1e-13)
+    assert m_y == pytest.approx(pd.engine("cruiser")["r_thrust"][2] * thrust + ramp_M[1],
+                                rel=1e-12)
 
 
 def test_thrust_rises_with_phi_until_the_choked_flag_then_holds(built):
