@@ -18,7 +18,7 @@ from hsv_cosim.master import ssp  # the master's SSP writer: one implementation 
 
 from .aero_datasets import DATASETS as AERO_DATASETS
 from .component_bases import vehicle_mesh
-from .geometry import ic3x
+from .geometry import cruiser, ic3x
 from .structures.beam import CRUISER_FUSELAGE
 from .ic3x_flight import CRUISE, IC3X_CG, IC3X_MASS, TRIM_FULL
 from .system_builder import SystemBuilder, blocks, load_model_descriptions
@@ -212,7 +212,9 @@ def _cruiser_mass() -> dict:
     CRUISER_FUSELAGE`): two uniform 15.2 m halves (838 and 1250 kg/m), mass 31,738 kg, CG 16.70
     m aft of the nose; Iyy the halves' line masses about the CG, Izz = Iyy (the table's beams
     carry no width), Ixx the table's 3280 kg m^2/m over the length. The 6-DOF parameters and the
-    CG in body axes from the nose."""
+    CG in body axes from the nose: x from the halves, z the geometry's estimate (mid-height of
+    the section, :func:`.geometry.cruiser.centre_of_gravity`), the point about which the
+    propulsion FMU's lever arms and the aero datasets' moments are taken."""
     f = CRUISER_FUSELAGE
     halves = [(f["mu_fore"] * f["L_fore"], f["L_fore"] / 2, f["L_fore"]),
               (f["mu_aft"] * f["L_aft"], f["L_fore"] + f["L_aft"] / 2, f["L_aft"])]
@@ -220,7 +222,8 @@ def _cruiser_mass() -> dict:
     x_cg = sum(m * x for m, x, _ in halves) / mass
     iyy = sum(m * (length ** 2 / 12 + (x - x_cg) ** 2) for m, x, length in halves)
     ixx = f["Ix"] * (f["L_fore"] + f["L_aft"])
-    return {"mass": mass, "Ixx": ixx, "Iyy": iyy, "Izz": iyy, "cg": (-x_cg, 0.0, 0.0)}
+    return {"mass": mass, "Ixx": ixx, "Iyy": iyy, "Izz": iyy,
+            "cg": (-x_cg, 0.0, cruiser.centre_of_gravity()[2])}
 
 
 #: the cruiser's flight condition, seed Table 6.1: Mach 6 at 26 km
