@@ -57,14 +57,15 @@ def test_ic3x_aeroelastic_scenario_runs(built, tmp_path):
     the same right-handed rule from its roll angle, so the mirror image of one fin's frame is the
     other's with the normal reversed).  The pairs are not equal to each other: the angle of
     attack makes the lower fins see more load than the upper ones."""
-    fin_outputs = [f"{c}{k}.{q}[{i}]" for k in range(1, 5)
-                   for c, q in [("aero_fin", "F"), ("struct_fin", "F_root")] for i in (1, 2, 3)]
+    fin_outputs = [f"{c}.{q}[{i}]" for k in range(1, 5)
+                   for c, q in [("aero_fins", f"F{k}"), (f"struct_fin{k}", "F_root")]
+                   for i in (1, 2, 3)]
     fin_outputs += [f"struct_fin{k}.{q}" for k in range(1, 5)
                     for q in ("tip_deflection", "hinge_moment")]
     summary, data = _run_scenario(built, tmp_path, "ic3x_aeroelastic_doublet", 0.02,
                                   fin_outputs + ["body.beta"])
     assert 1.0 <= summary["mean_iterations"]["aeroelastic"] <= 30
-    F_aero = {k: np.column_stack([data[f"aero_fin{k}.F[{i}]"] for i in (1, 2, 3)])
+    F_aero = {k: np.column_stack([data[f"aero_fins.F{k}[{i}]"] for i in (1, 2, 3)])
               for k in range(1, 5)}
     # near trim the fins' structures hand the body their aero loads (force summation: the
     # resultant from the aero FMUs' root-motion coordinates, turned back to body axes), less

@@ -4,11 +4,15 @@ the same run, so that figures from two machines (or two loads of one) compare.
 
     python tests/benchmarks/bench_ic3x_doublet.py [--stop T] [--shift] [--fmu-dir DIR]
         [--csv OUT] [--compare BASE.csv] [--no-predictor] [--interval H] [--profile OUT]
+        [--single-fins] [--coarse-body]
 
 ``--shift`` moves the fin doublet (0.5-0.9 s) into the first 0.3 s, compressed twice (steps at
 0.05, 0.15 and 0.25 s), so a short run covers the smooth phase and the doublet. ``--compare``
 prints, per recorded signal, the largest difference against a CSV of an earlier run over that
-signal's range (what issue 13's results tolerance is stated in). Not a test: the machine is
+signal's range (what issue 13's results tolerance is stated in). ``--single-fins`` runs the
+shipped scenario's twin with four single-fin aero FMUs instead of the fin set, ``--coarse-body``
+the body aero on the coarse mesh (:mod:`tests.benchmarks.doublet_variants`); ``HSV_NUMBA=0`` in
+the environment forces the aero FMUs' numpy path. Not a test: the machine is
 shared; the reference below is what the wall figures are to be read against.
 
 Before/after on a shared machine: run the older code at the same time as the newer one, so
@@ -44,6 +48,7 @@ sys.path.insert(0, str(REPO))
 from hsv_cosim.fmus.physics import gas_dynamics as gd  # noqa: E402
 from hsv_cosim.master.scenario import build, load_scenario  # noqa: E402
 
+from tests.benchmarks import doublet_variants  # noqa: E402
 from tests.benchmarks.timing import per_call  # noqa: E402
 
 SCENARIO = REPO / "models_xml" / "scenarios" / "ic3x_aeroelastic_doublet.toml"
@@ -98,8 +103,13 @@ def empty_call_cost(comp) -> float:
 
 
 def run(stop: float, shift: bool, fmu_dirs, csv: Path, interval: float | None,
-        predictor: bool | None, scenario: Path = SCENARIO, profile: Path | None = None):
+        predictor: bool | None, scenario: Path = SCENARIO, profile: Path | None = None,
+        single_fins: bool = False, coarse_body: bool = False):
     sc = load_scenario(scenario, fmu_dirs=fmu_dirs)
+    if single_fins:
+        doublet_variants.single_fins(sc)
+    if coarse_body:
+        doublet_variants.coarse_body(sc, csv.parent)
     sc.experiment["stop"] = stop
     if interval:
         sc.experiment["output_interval"] = interval
@@ -159,15 +169,18 @@ def report(stop, wall, summary, stats, ref, empty):
 
 
 def compare(csv: Path, base: Path):
-    """Largest difference of every signal against ``base`` over the signal's range in base."""
+    """Largest difference of every signal against ``base`` over the signal's range in base
+    (a fin-set run and a single-fin one compare by :func:`.doublet_variants.single_fin_name`)."""
     from fmpy.util import read_csv
     a, b = read_csv(csv), read_csv(base)
+    ours = {doublet_variants.single_fin_name(c): c for c in a.dtype.names[1:]}
     n = min(len(a), len(b))
     print(f"\nagainst {base} ({n} rows): largest |difference| / range of the signal")
     worst = 0.0
     for name in b.dtype.names[1:]:
+        mine = a[ours[doublet_variants.single_fin_name(name)]]
         rng = float(np.ptp(b[name][:n])) or max(abs(float(b[name][0])), 1e-300)
-        d = float(np.max(np.abs(a[name][:n] - b[name][:n]))) / rng
+        d = float(np.max(np.abs(mine[:n] - b[name][:n]))) / rng
         worst = max(worst, d)
         print(f"  {name:28s} {d:.2e}  (range {rng:.4g})")
     print(f"  worst: {worst:.2e}")
@@ -187,12 +200,16 @@ def main(argv=None):
     ap.add_argument("--profile", type=Path, help="write a cProfile of the run to this file")
     ap.add_argument("--no-predictor", action="store_true",
                     help="the groups' first iterate without the predictor")
+    ap.add_argument("--single-fins", action="store_true",
+                    help="four single-fin aero FMUs instead of the fin set")
+    ap.add_argument("--coarse-body", action="store_true",
+                    help="the body aero on the coarse mesh (AeroIc3xBodyCoarse)")
     args = ap.parse_args(argv)
     dirs = [Path(d) for d in args.fmu_dir] + [REPO / "build" / "fmus"]
     ref = machine_reference()
     wall, summary, stats, empty = run(args.stop, args.shift, dirs, args.csv, args.interval,
                                       False if args.no_predictor else None, args.scenario,
-                                      args.profile)
+                                      args.profile, args.single_fins, args.coarse_body)
     report(args.stop, wall, summary, stats, ref, empty)
     if args.compare:
         compare(args.csv, args.compare)

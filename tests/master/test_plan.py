@@ -216,8 +216,7 @@ def test_shipped_scenarios_plans():
         convergence=[Convergence("*", atol=1e-5, rtol=1e-4)], acceleration=IQNILS(reuse=4),
         max_iterations=30, inputs=InputTiming.END, predictor=Predictor.LINEAR))
     assert plan_of("ic3x_aeroelastic_doublet.toml") == Plan(Group(
-        "aeroelastic", ["body", "aero", "aero_fin1", "aero_fin2", "aero_fin3", "aero_fin4",
-                        interface],
+        "aeroelastic", ["body", "aero", "aero_fins", interface],
         coupling=Implicit(convergence=[Convergence("*", atol=1e-5, rtol=1e-3)],
                           acceleration=IQNILS(reuse=4), max_iterations=30,
                           predictor=Predictor.LINEAR)))
