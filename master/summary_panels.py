@@ -24,9 +24,9 @@ import numpy as np
 from .plots import (Quantity, RunInfo, describe_variable, draw_iterations, draw_wall_times,
                     iterated_groups, split_index)
 
-#: mean radius of the Earth (IUGG), m: the range is the great-circle distance on this sphere,
-#: within 0.5 % of the WGS-84 geodesic
-EARTH_RADIUS = 6371008.8
+#: the WGS-84 ellipsoid: semi-major axis (m) and first eccentricity squared
+WGS84_A = 6378137.0
+WGS84_E2 = 6.69437999014e-3
 MAX_CURVES = 6  # lines in one panel; the lowest modes of each instance are kept
 
 
@@ -113,12 +113,15 @@ def _in_km(values: np.ndarray) -> tuple[np.ndarray, str]:
     return (values / 1e3, "km") if span >= 1e3 else (values, "m")
 
 
-def great_circle_range(lat: np.ndarray, lon: np.ndarray) -> np.ndarray:
-    """Distance over the ground from the first point (haversine on the mean-radius sphere), m;
-    ``lat``, ``lon`` in rad."""
-    h = (np.sin((lat - lat[0]) / 2) ** 2
-         + np.cos(lat[0]) * np.cos(lat) * np.sin((lon - lon[0]) / 2) ** 2)
-    return 2.0 * EARTH_RADIUS * np.arcsin(np.sqrt(np.clip(h, 0.0, 1.0)))
+def ground_track(lat: np.ndarray, lon: np.ndarray) -> np.ndarray:
+    """Length of the ground track from the first sample, m (``lat``, ``lon`` geodetic, rad): the
+    steps between samples on the WGS-84 ellipsoid, each with the meridional and prime-vertical
+    radii of curvature at its mid latitude (a mean sphere would be 0.6 % off near the equator)."""
+    mid = 0.5 * (lat[1:] + lat[:-1])
+    w = 1.0 - WGS84_E2 * np.sin(mid) ** 2
+    meridional, prime_vertical = WGS84_A * (1.0 - WGS84_E2) / w ** 1.5, WGS84_A / np.sqrt(w)
+    step = np.hypot(meridional * np.diff(lat), prime_vertical * np.cos(mid) * np.diff(lon))
+    return np.concatenate([[0.0], np.cumsum(step)])
 
 
 def track_distance(t: np.ndarray, v_north: np.ndarray, v_east: np.ndarray) -> np.ndarray:
@@ -147,9 +150,9 @@ def trajectory_panels(run: RunRecord) -> list[Panel]:
         alt, unit = _in_km(np.asarray(run.data[f"{body}.alt"], dtype=float))
         panels.append(Panel(f"Altitude ({body}.alt)", unit, [Curve(None, run.time, alt)]))
     if {f"{body}.lat", f"{body}.lon"} <= cols:
-        dist = great_circle_range(np.asarray(run.data[f"{body}.lat"], dtype=float),
-                                  np.asarray(run.data[f"{body}.lon"], dtype=float))
-        how = "great circle from lat, lon"
+        dist = ground_track(np.asarray(run.data[f"{body}.lat"], dtype=float),
+                            np.asarray(run.data[f"{body}.lon"], dtype=float))
+        how = "ground track from lat, lon"
     elif {f"{body}.v_ned[1]", f"{body}.v_ned[2]"} <= cols:
         dist = track_distance(run.time, np.asarray(run.data[f"{body}.v_ned[1]"], dtype=float),
                               np.asarray(run.data[f"{body}.v_ned[2]"], dtype=float))
@@ -182,8 +185,11 @@ def _schedule_curve(run: RunRecord, key: str, label: str) -> Curve:
 
 
 def _same_variable(columns: list[str]) -> str:
-    """A legend entry for equal columns: ``"delta[1] of aero_fin1, aero_fin2"``."""
+    """A legend entry for equal columns: ``"delta[1] of aero_fin1, aero_fin2"``; one column
+    is named as it is."""
     variables = {c.split(".", 1)[1] for c in columns}
+    if len(columns) == 1:
+        return columns[0]
     if len(variables) == 1:
         return f"{variables.pop()} of {', '.join(c.split('.', 1)[0] for c in columns)}"
     return " = ".join(columns)
@@ -195,7 +201,7 @@ def attitude_panels(run: RunRecord) -> list[Panel]:
     body = run.body()
     curves = []
     if body is not None and f"{body}.alpha" in run.columns:
-        curves.append(_curve(run, f"{body}.alpha", f"alpha of {body}"))
+        curves.append(_curve(run, f"{body}.alpha", f"alpha ({body})"))
     commands = run.with_variable("alpha_cmd")
     curves += [_curve(run, c, f"command: {c}", dashed=True) for c in commands]
     if not commands:
