@@ -4,9 +4,14 @@
 matches the FMUs built with it; what is written is SSP's scalar connections.
 
 ``ic3x_rigid_glide``: the rigid IC3X, the 6-DOF body fed by the whole-vehicle aero FMU (loads
-about the centre of gravity into load port 1). Mass properties fully fuelled, seed Table 5.3;
-initial state: Mach 6 at 22.9 km in level flight at the seed's cruise trim angle of attack,
-2.3 deg (seed Figure 6.15); see :mod:`.ic3x_flight`.
+about the centre of gravity into load port 1); initial state: Mach 6 at 22.9 km in level flight
+at the seed's cruise trim angle of attack, 2.3 deg (seed Figure 6.15); see :mod:`.ic3x_flight`.
+
+Every IC3X system flies the terminal phase (or the end of the cruise that leads into it): the
+mass properties are seed Table 5.3's reserve-fuel column (307 kg, CG 2.06 m, Ix 7.37,
+Iy = Iz 338 kg m^2; ``IC3X_MASS_TERMINAL``, ``IC3X_CG_TERMINAL``), as in the seed, whose cruise
+burns all non-reserve fuel (6.2.2) and whose terminal phase keeps the mass (6.2.7). The
+aeroelastic systems start from the rigid trim of that vehicle (``TRIM_TERMINAL``).
 """
 from __future__ import annotations
 
@@ -20,7 +25,7 @@ from .aero_datasets import DATASETS as AERO_DATASETS
 from .component_bases import vehicle_mesh
 from .geometry import cruiser, ic3x
 from .structures.beam import CRUISER_FUSELAGE
-from .ic3x_flight import CRUISE, IC3X_CG, IC3X_MASS, TRIM_FULL
+from .ic3x_flight import CRUISE, IC3X_CG_TERMINAL, IC3X_MASS_TERMINAL, TRIM_TERMINAL
 from .system_builder import SystemBuilder, blocks, load_model_descriptions
 
 #: the flight condition the 6-DOF body hands to every aero FMU
@@ -29,12 +34,18 @@ FIN_ROLL = {f: a - ic3x.FIN_ANGLES["x"]["fin1"] for f, a in ic3x.FIN_ANGLES["x"]
 
 
 def _level_flight(alpha_deg: float) -> dict:
-    """The 6-DOF body's parameters: fully fuelled, round non-rotating Earth, level flight at the
-    cruise Mach number and altitude, pitched up by ``alpha_deg``."""
+    """The 6-DOF body's parameters: reserve fuel (the terminal phase's mass), round
+    non-rotating Earth, level flight at the cruise Mach number and altitude, pitched up by
+    ``alpha_deg``."""
     V = CRUISE["mach"] * us1976(CRUISE["alt0"]).a
     a = math.radians(alpha_deg)
-    return {**IC3X_MASS, "earth_model": 2, "lat0": 0.0, "lon0": 0.0, "alt0": CRUISE["alt0"],
-            "euler0[2]": a, "v_b0[1]": V * math.cos(a), "v_b0[3]": V * math.sin(a)}
+    return {**IC3X_MASS_TERMINAL, "earth_model": 2, "lat0": 0.0, "lon0": 0.0,
+            "alt0": CRUISE["alt0"], "euler0[2]": a, "v_b0[1]": V * math.cos(a),
+            "v_b0[3]": V * math.sin(a)}
+
+
+#: the aero FMUs' moment reference point: the terminal-phase CG
+_CG_REF = {f"x_ref[{i + 1}]": IC3X_CG_TERMINAL[i] for i in range(3)}
 
 
 def _feed_flight(b: SystemBuilder, aero: str) -> None:
@@ -47,8 +58,7 @@ def ic3x_rigid_glide(models_xml: Path) -> ssp.System:
     b = SystemBuilder("ic3x_rigid_glide", "Rigid IC3X: 6-DOF body and whole-vehicle "
                                           "shock-expansion aero, Mach 6 at 22.9 km")
     b.add("body", mds["SixDofBody"], _level_flight(CRUISE["alpha_deg"]))
-    b.add("aero", mds["AeroIc3xVehicle"],
-          {"x_ref[1]": IC3X_CG[0], "x_ref[2]": IC3X_CG[1], "x_ref[3]": IC3X_CG[2], "method": 1})
+    b.add("aero", mds["AeroIc3xVehicle"], dict(_CG_REF, method=1))
     _feed_flight(b, "aero")
     b.connect("aero.F", "body.F1")
     b.connect("aero.M", "body.M1")
@@ -64,8 +74,7 @@ def ic3x_rigid_autopilot(models_xml: Path) -> ssp.System:
                                               "6-DOF body, whole-vehicle shock-expansion aero, "
                                               "pitch autopilot on the fins, Mach 6 at 22.9 km")
     b.add("body", mds["SixDofBody"], _level_flight(CRUISE["alpha_deg"]))
-    b.add("aero", mds["AeroIc3xVehicle"],
-          {"x_ref[1]": IC3X_CG[0], "x_ref[2]": IC3X_CG[1], "x_ref[3]": IC3X_CG[2], "method": 1})
+    b.add("aero", mds["AeroIc3xVehicle"], dict(_CG_REF, method=1))
     b.add("autopilot", mds["AutopilotIc3x"])
     _feed_flight(b, "aero")
     b.connect("aero.F", "body.F1")
@@ -114,11 +123,12 @@ def _add_aeroelastic(b: SystemBuilder, mds: dict, fin_set: bool = False) -> None
     """The components and connections of :func:`ic3x_aeroelastic` added to ``b``; ``fin_set``:
     the fins' aero as the one component ``aero_fins`` (AeroIc3xFinSet)."""
     fins = list(FIN_ROLL)
-    body = _level_flight(TRIM_FULL["alpha_deg"])
+    body = _level_flight(TRIM_TERMINAL["alpha_deg"])
     for k, f in enumerate(fins):  # application points of the fin loads (ports 3-6), from the CG
         root = _fin_root(f)
-        body.update({f"r{k + 3}[{i + 1}]": float(root[i] - IC3X_CG[i]) for i in range(3)})
-    ref = {f"x_ref[{i + 1}]": IC3X_CG[i] for i in range(3)}
+        body.update({f"r{k + 3}[{i + 1}]": float(root[i] - IC3X_CG_TERMINAL[i])
+                     for i in range(3)})
+    ref = _CG_REF
     b.add("body", mds["SixDofBody"], body)
     b.add("aero", mds["AeroIc3xBody"], dict(ref, method=1))
     b.add("struct", mds["StructIc3xBody"])

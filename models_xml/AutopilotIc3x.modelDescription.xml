@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutopilotIc3x" guid="{21281f54-47bb-a0e1-64ff-b03658cc3694}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+d95a295135b4" description="IC3X pitch autopilot tracking a commanded angle of attack: PI on the alpha error with pitch-rate damping and trim feed-forward, gains placed on the cruise short-period model (Mach 6, 22.9 km), conditional-integration anti-windup, deflection- and rate-limited first-order actuator, x-configuration fin mixing (d, d, -d, -d).">
+<fmiModelDescription fmiVersion="2.0" modelName="AutopilotIc3x" guid="{622b3010-cfc2-e630-e1ef-4f4bc355fb91}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+c4e745bb46e3" description="IC3X pitch autopilot tracking a commanded angle of attack: PI on the alpha error with pitch-rate damping and trim feed-forward, gains placed on the cruise short-period model (Mach 6, 22.9 km), conditional-integration anti-windup, deflection- and rate-limited first-order actuator, x-configuration fin mixing (d, d, -d, -d).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AutopilotIc3x" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -24,18 +24,18 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.002"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+d95a295135b4" codeHash="d95a295135b4ec387a1cd0b8dd5302dc0e10c189e5f48f2a23ed484e488abb78" bundle="hsvlib_d95a295135b4" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+c4e745bb46e3" codeHash="c4e745bb46e372ce9aa99e1ca779bbfc30071797dd814c0334b37fd348115b08" bundle="hsvlib_c4e745bb46e3" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="k_p" valueReference="0" description="Proportional gain on the alpha error e = alpha_cmd - alpha (rad of fin per rad)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.6399629999999999" min="-1000.0" max="1000.0"/>
+      <Real start="-0.518707" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_i" valueReference="1" description="Integral gain on the alpha error: the fin deflection rate (rad/s) per rad of error" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-1.42472" unit="rad/s" min="-1000.0" max="1000.0"/>
+      <Real start="-1.35994" unit="rad/s" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="k_q" valueReference="2" description="Pitch-rate feedback gain (rad of fin per rad/s)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.14691" unit="s" min="-1000.0" max="1000.0"/>
+      <Real start="0.139889" unit="s" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="delta_trim" valueReference="3" description="Feed-forward pitch deflection (the trim), also the actuator's initial deflection" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" unit="rad" displayUnit="deg" min="-1.0" max="1.0"/>

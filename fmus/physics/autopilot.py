@@ -30,16 +30,20 @@ Mixing onto the x-configuration fins (fin1 upper right, fin2 lower right, fin3 l
 upper left; hinge axes radially outward): a pitch deflection d is (d, d, -d, -d) on delta[1..4];
 roll and yaw hold zero.
 
-The IC3X's short-period derivatives at its cruise (Mach 6, 22.9 km, trim alpha 2.746 deg, fully
-fuelled, Iyy 345 kg m^2) in :data:`IC3X_CRUISE` were fitted by least squares to the 1 deg fin
-doublet of the rigid glide scenario (models_xml/scenarios/ic3x_rigid_glide.toml: 6-DOF body and
-whole-vehicle shock-expansion aero, a_z, M_y against alpha, q, d; residual 0.02 rad/s^2 on a
-range of 15 rad/s^2). The open loop: w_sp = sqrt(-M_alpha) = 3.4 rad/s with damping ratio 0.04,
+The IC3X's short-period derivatives at its cruise (Mach 6, 22.9 km, trim alpha 2.315 deg, the
+terminal phase's reserve-fuel mass 307 kg, CG 2.06 m, Iyy 338 kg m^2, seed Table 5.3) in
+:data:`IC3X_CRUISE` were fitted by least squares to the 1 deg fin doublet of the rigid glide
+scenario (models_xml/scenarios/ic3x_rigid_glide.toml: 6-DOF body and whole-vehicle
+shock-expansion aero; F_z / (m V) and M_y / Iyy against alpha, q, d; residual 0.034 rad/s^2 on
+the doublet's range of 3.5 rad/s^2). Against the fully fuelled vehicle's fit (375 kg, CG 2.09 m)
+Z_alpha and Z_delta grow as 375/307, as they must, and M_alpha from -11.3 to -18.4 1/s^2: the
+CG 3 cm further forward gives the 80 kN/rad of lift 3 cm more arm. The open loop:
+w_sp = sqrt(-M_alpha) = 4.3 rad/s with damping ratio 0.03,
 lightly damped as hypersonic airframes are; the default gains place w = 6 rad/s, zeta = 0.7 and
 an integrator pole at 3 rad/s: fast beside the path's phugoid, slow beside a 2 ms co-simulation
 step and a 20 ms actuator. The command enters through the proportional term too, so the PI
-zero at -k_i/k_p = -2.2 rad/s shapes the step response: on the linear model a 1 deg step
-overshoots 16.5 % and settles within 2 % in 1.2 s (the rigid IC3X through the FMUs: 15.7 %,
+zero at -k_i/k_p = -2.6 rad/s shapes the step response: on the linear model a 1 deg step
+overshoots 9.1 % and settles within 2 % in 1.1 s (the rigid IC3X through the FMUs: 8.6 %,
 models_xml/scenarios/ic3x_rigid_autopilot.toml).
 """
 from __future__ import annotations
@@ -49,8 +53,8 @@ from dataclasses import dataclass
 import numpy as np
 
 #: IC3X short-period derivatives at Mach 6, 22.9 km (fitted, see the module docstring)
-IC3X_CRUISE = {"Z_alpha": -0.1205, "Z_delta": -0.0349, "M_alpha": -11.34, "M_q": -0.1214,
-               "M_delta": -75.80}
+IC3X_CRUISE = {"Z_alpha": -0.1468, "Z_delta": -0.04277, "M_alpha": -18.41, "M_q": -0.1224,
+               "M_delta": -79.41}
 #: the closed loop the default gains place: natural frequency (rad/s), damping, integrator pole
 DESIGN = {"omega": 6.0, "zeta": 0.7, "p_i": 3.0}
 #: fin deflection limits: +-15 deg, 200 deg/s (a typical electromechanical fin actuator)

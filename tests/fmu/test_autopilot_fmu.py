@@ -22,7 +22,8 @@ from tests.fmi_host import Instance
 from tests.physics.test_autopilot import plant_step
 
 H = 2e-3                      # the shipped scenario's window
-ALPHA_TRIM, D_TRIM = 0.0479, -0.0064
+#: the rigid glide's trim (alpha, fin pitch deflection), which the shipped scenario starts from
+ALPHA_TRIM, D_TRIM = 0.0404, -0.0088
 STEP = math.radians(1.0)
 
 
@@ -108,8 +109,8 @@ def test_trim_beyond_the_deflection_limit_is_refused(built):
 def test_shipped_scenario_tracks_its_alpha_command(built, tmp_path):
     """The first 1.5 s of ic3x_rigid_autopilot (rigid IC3X, whole-vehicle shock-expansion aero):
     trim held before the +1 deg step at 0.1 s; the overshoot that of the linear closed loop of
-    the short-period model (16.5 %, scipy.signal) within 3 points (the model is a fit of the
-    aero, measured 15.7 %); within 2 % of the step (3.5e-4 rad) from 1.4 s (1.2 s settling of
+    the short-period model (9.1 %, scipy.signal) within 3 points (the model is a fit of the
+    aero, measured 8.6 %); within 2 % of the step (3.5e-4 rad) from 1.4 s (1.1 s settling of
     the linear loop); fins within their limits, nose-up (negative) at first by at least half
     the law's k_p share."""
     res = run("ic3x_rigid_autopilot", results_dir=tmp_path, stop=1.5,

@@ -68,9 +68,10 @@ def test_gains_place_the_design_poles_as_scipy_does():
     np.testing.assert_allclose(eig, np.sort_complex(poles), atol=1e-9)
     # the FMU's defaults are these to 6 digits (its GUID must not hang on the last bits)
     np.testing.assert_allclose([G.k_p, G.k_q, G.k_i], [g.k_p, g.k_q, g.k_i], rtol=5e-6)
-    # the open loop is the lightly damped short period the gains were placed against
+    # the open loop is the lightly damped short period the gains were placed against (the
+    # terminal-phase vehicle's, 307 kg: 4.3 rad/s, fmus/physics/autopilot.py)
     w_open = np.abs(np.linalg.eigvals(A))
-    assert 3.3 < w_open.min() < 3.5
+    assert 4.2 < w_open.min() < 4.4
 
 
 def test_uncontrollable_model_is_refused():
