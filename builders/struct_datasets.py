@@ -111,21 +111,36 @@ def ic3x_fin_thermal_surrogate():
     (``meta['test_errors']``, ``meta['stated_error']`` = the largest held-out error relative to
     the output scale). Returns ``(HybridSurrogate, ThermalBasis, info)``; cached in the process.
     """
-    import time
-    from hsv_cosim.fmus.physics import surrogate_eval as se
-    from .structures import materials, surrogates, thermoelastic as th
-    t0 = time.perf_counter()
+    from .structures import materials, thermoelastic as th
     b = ic3x_fin_basis()
     te = th.ThermoelasticPlate(b["model"], materials.CC_QISO,
                                inplane=CHOICES["thermal_inplane_support"][0])
-    if not np.array_equal(te.fixed, b["fixed"]):
-        raise RuntimeError("the thermoelastic plate and the fin basis restrain different DOFs")
     from .thermal_vehicle.fin import fin_mesh, structure_thermal_basis
     if not np.array_equal(fin_mesh().plate.nodes, b["model"].nodes):
         raise RuntimeError("the fin thermal ROM's columns are not on the fin basis' plate nodes")
     basis = structure_thermal_basis()     # the ThermalIc3xFin ROM's modes: c = its a
+    model, info = thermal_surrogate(
+        b, te, basis, "ic3x_fin_basis phi (6 fixed-interface modes + 6 static inertia shapes)")
+    return model, basis, info
+
+
+def thermal_surrogate(b: dict, te, basis, basis_note: str, training=None):
+    """The hybrid thermoelastic surrogate (exact material part k_E(c), f(c) + SVD degree-2
+    regression of the geometric stiffness, CHOICES ``thermal_surrogate``) of the basis
+    ``b['phi']`` (full plate DOFs, zero at ``b['fixed']``) of the plate ``te``
+    (:class:`.structures.thermoelastic.ThermoelasticPlate`) over the thermal coordinates of
+    ``basis`` (:class:`~.structures.thermoelastic.ThermalBasis`), trained on ``training`` =
+    (n_train, seed_train, n_test, seed_test) LHS samples (default CHOICES ``thermal_training``)
+    plus the reference state and validated on the held-out set. Returns
+    ``(HybridSurrogate, info)``."""
+    import time
+    from hsv_cosim.fmus.physics import surrogate_eval as se
+    from .structures import surrogates, thermoelastic as th
+    t0 = time.perf_counter()
+    if not np.array_equal(te.fixed, b["fixed"]):
+        raise RuntimeError("the thermoelastic plate and the basis restrain different DOFs")
     gen = th.GeneralisedThermoelastic(te, b["phi"], basis)
-    n_train, seed_train, n_test, seed_test = CHOICES["thermal_training"][0]
+    n_train, seed_train, n_test, seed_test = training or CHOICES["thermal_training"][0]
     train = surrogates.make_samples(gen, n_train, seed_train)
     # the reference state c = 0 (where the FMU sits unheated, and a corner of the box for most
     # coordinates: an LHS design never samples corners) joins the training set
@@ -158,7 +173,7 @@ def ic3x_fin_thermal_surrogate():
                           "FMU's anchored form; scale = omega_i omega_j for k_ij (so it bounds "
                           "the relative change of k_ii and about half that of omega_i), "
                           "max ||f||_2 over the training set for f",
-        basis="ic3x_fin_basis phi (6 fixed-interface modes + 6 static inertia shapes)",
+        basis=basis_note,
         ranges_note=basis.descriptions["ranges"], thermal_T_ref=float(basis.T_ref),
         reference_error=float(np.max(np.abs(k0 - k_ref) / np.outer(d, d))),
         reference_error_note="max |k~(0) - Phi^T K_uu Phi| / (omega_i omega_j): the FMU anchors "
@@ -167,7 +182,7 @@ def ic3x_fin_thermal_surrogate():
         n_train=n_train + 1, seed_train=seed_train, seed_test=seed_test,
         geometric_fraction_max=float(np.max(np.abs(test.Y_geo) / scale)))
     info = {"seconds": time.perf_counter() - t0, "errors": err, "anchored_errors": err_a}
-    return model, basis, info
+    return model, info
 
 
 def _sub_body_dataset(b: dict, name: str, thermal: ThermalModel | None = None) -> SubBodyDataset:

@@ -192,7 +192,8 @@ def inplane_support(model, kind="determinate"):
         return plate_mod.fixed_dofs(model, band, ("u", "v"))
     if kind != "determinate":
         raise ValueError(f"in-plane support must be 'determinate' or 'band', not {kind!r}")
-    xs = model.info["params"]["shaft_from_le"]
+    # the pivot (shaft axis) from the root leading edge: the fin's shaft, the elevon's hinge
+    xs = model.info.get("hinge_from_le", model.info["params"].get("shaft_from_le"))
     x = model.nodes[band, 0]
     a = band[np.argmin(np.abs(x - xs))]
     b = band[np.argmax(np.abs(model.nodes[band, 0] - model.nodes[a, 0]))]

@@ -30,12 +30,13 @@ from .pod import PodBasis
 from .rom_dataset import RomOutputs
 
 
-def clipped_assembler(mesh, T_range=T_THERMAL_RANGE) -> Callable:
-    """``assemble(T) -> (C, K)`` of ``mesh`` at ``T`` clipped to ``T_range`` (K)."""
+def clipped_assembler(mesh, T_range=T_THERMAL_RANGE, lumped: bool = False) -> Callable:
+    """``assemble(T) -> (C, K)`` of ``mesh`` at ``T`` clipped to ``T_range`` (K); ``lumped``:
+    row-sum capacity (as the FE runs of that mesh)."""
     lo, hi = T_range
 
     def assemble(T):
-        return thermal.assemble(mesh, np.clip(T, lo, hi))
+        return thermal.assemble(mesh, np.clip(T, lo, hi), lumped=lumped)
     return assemble
 
 

@@ -24,21 +24,16 @@ faces are adiabatic (the aero stations do not cover them).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from ..structures import materials as mt, plate
-from ..structures.aero_modes import fin_frame, pivot_from_le
-from ..thermal import ThermalMesh
-from . import flight
+from .surface_mesh import WETTED, SurfaceMesh, surface_mesh
 
 COMPONENT = "ic3x_fin"
 SURFACE = "fin1"
 TPS, CC = 0, 1          # material indices of the mesh
-WETTED = "wetted"       # the face set of the heated faces (top, bottom, leading edge), in order
 #: name -> (value, unit, why)
 CHOICES = {
     "planform": ((24, 12), "cells (chord, span)",
@@ -51,32 +46,8 @@ CHOICES = {
                "gradient; a refinement check is in the tests"),
     "tps_thickness": (plate.IC3X_FIN["tps_thickness"], "m", "seed 5.2.1: 1 mm TPS on each face"),
 }
-
-
-@dataclass(frozen=True, eq=False)
-class FinMesh:
-    """The fin's thermal mesh with its plate columns and wetted faces.
-
-    ``columns`` (plate nodes, node layers): the thermal node of each plate node at each level,
-    bottom (z < 0) to top; ``cc_levels``: the levels bounding and inside the carbon-carbon;
-    ``wetted`` (f, 4) faces (top, bottom, leading edge) and ``face_station`` (f,) their stations
-    (indices into :func:`.flight.station_names` of the fin); ``face_kind`` (f,) 'top',
-    'bottom' or 'le'."""
-
-    mesh: ThermalMesh
-    plate: object
-    columns: np.ndarray
-    cc_levels: np.ndarray
-    wetted: np.ndarray
-    face_station: np.ndarray
-    face_kind: np.ndarray
-
-    @property
-    def n_stations(self) -> int:
-        return len(flight.station_names(COMPONENT))
-
-    def station_faces(self, s: int) -> np.ndarray:
-        return self.wetted[self.face_station == s]
+FinMesh = SurfaceMesh   # the fin's mesh is a surface mesh (the name kept for its users)
+__all__ = ["CC", "CHOICES", "COMPONENT", "FinMesh", "SURFACE", "TPS", "WETTED", "fin_mesh"]
 
 
 def _levels(t, tps, layers):
@@ -90,85 +61,15 @@ def _levels(t, tps, layers):
                       np.broadcast_to(top, (len(t), n_tps_t))])
 
 
-def _extrude(model, layers, tps):
-    """Nodes, hexahedra, materials, columns and the boundary faces of the extruded plate."""
-    nc, ns = CHOICES["planform"][0]
-    z = _levels(model.thickness, tps, layers)
-    n_lev = z.shape[1]
-    n_plate = model.n_nodes
-    columns = np.arange(n_plate * n_lev).reshape(n_plate, n_lev)
-    nodes = np.column_stack([np.repeat(model.nodes, n_lev, axis=0), z.ravel()])
-    grid = np.arange(n_plate).reshape(nc + 1, ns + 1)       # plate node of (chord i, span j)
-    i, j, k = np.meshgrid(np.arange(nc), np.arange(ns), np.arange(n_lev - 1), indexing="ij")
-    i, j, k = i.ravel(), j.ravel(), k.ravel()
-
-    def at(di, dj, dk):
-        return columns[grid[i + di, j + dj], k + dk]
-
-    hexes = np.column_stack([at(0, 0, 0), at(1, 0, 0), at(1, 1, 0), at(0, 1, 0),
-                             at(0, 0, 1), at(1, 0, 1), at(1, 1, 1), at(0, 1, 1)])
-    n_b, n_cc, _ = layers
-    material = np.where((k >= n_b) & (k < n_b + n_cc), CC, TPS)
-
-    def quads(level):             # the faces of every planform cell at one level
-        ii, jj = np.meshgrid(np.arange(nc), np.arange(ns), indexing="ij")
-        ii, jj = ii.ravel(), jj.ravel()
-        return np.column_stack([columns[grid[ii + a, jj + b], level] for a, b in
-                                ((0, 0), (1, 0), (1, 1), (0, 1))])
-
-    def ends(ci=None, cj=None):   # faces of the column walls at a chord or span end
-        if ci is not None:
-            a, b = np.meshgrid(np.arange(ns), np.arange(n_lev - 1), indexing="ij")
-            p0, p1 = grid[ci, a.ravel()], grid[ci, a.ravel() + 1]
-        else:
-            a, b = np.meshgrid(np.arange(nc), np.arange(n_lev - 1), indexing="ij")
-            p0, p1 = grid[a.ravel(), cj], grid[a.ravel() + 1, cj]
-        kk = b.ravel()
-        return np.column_stack([columns[p0, kk], columns[p1, kk], columns[p1, kk + 1],
-                                columns[p0, kk + 1]])
-
-    faces = {"top": quads(n_lev - 1), "bottom": quads(0), "le": ends(ci=0),
-             "te": ends(ci=nc), "root": ends(cj=0), "tip": ends(cj=ns)}
-    cc_levels = np.arange(n_b, n_b + n_cc + 1)
-    return nodes, hexes, material, columns, cc_levels, faces
-
-
-def _station_map(nodes, faces):
-    """Station of every wetted face (module docstring): nearest wetted aero panel centroid."""
-    cp = flight.component_panels(COMPONENT)
-    model_pivot = pivot_from_le(plate.ic3x_fin())
-    frame = fin_frame(cp.mesh, SURFACE, model_pivot)
-    tri = cp.mesh.triangles
-    centroids = cp.mesh.vertices[tri].mean(axis=1)
-    loc = (centroids - frame["origin"]) @ frame["E"]         # plate frame (x, y, z)
-    owner = np.concatenate([np.full(len(p), s) for s, p in enumerate(cp.station_panels)])
-    panel = np.concatenate(cp.station_panels)
-    kinds = np.asarray(flight.heating_dataset(COMPONENT).station_kind).astype(str)
-    out = {}
-    for name, f in faces.items():
-        c = nodes[f].mean(axis=1)
-        if name == "le":
-            pick = kinds[owner] == "leading_edge"
-        else:
-            pick = np.sign(loc[panel, 2]) == (1.0 if name == "top" else -1.0)
-        tree = cKDTree(loc[panel[pick]])
-        _, idx = tree.query(c)
-        out[name] = owner[pick][idx]
-    return out
-
-
 @lru_cache(maxsize=1)
 def fin_mesh() -> FinMesh:
     """The fin's thermal mesh (:data:`CHOICES`), cached in the process."""
     model = plate.ic3x_fin(*CHOICES["planform"][0])
-    nodes, hexes, material, columns, cc_levels, faces = _extrude(
-        model, CHOICES["layers"][0], CHOICES["tps_thickness"][0])
+    layers = CHOICES["layers"][0]
+    n_b, n_cc, n_t = layers
+    z = _levels(model.thickness, CHOICES["tps_thickness"][0], layers)
+    cells = np.r_[np.full(n_b, TPS), np.full(n_cc, CC), np.full(n_t, TPS)]
     mats = [None, None]
     mats[TPS], mats[CC] = mt.SILICA_TPS_THERMAL, mt.CC_QISO_THERMAL
-    kinds = ("top", "bottom", "le")
-    wetted = np.vstack([faces[k] for k in kinds])
-    mesh = ThermalMesh(nodes, hexes, material, mats, {**faces, WETTED: wetted})
-    stations = _station_map(nodes, {k: faces[k] for k in kinds})
-    return FinMesh(mesh, model, columns, cc_levels, wetted,
-                   np.concatenate([stations[k] for k in kinds]),
-                   np.concatenate([np.full(len(faces[k]), k) for k in kinds]))
+    return surface_mesh(model, CHOICES["planform"][0], z, cells, mats,
+                        np.arange(n_b, n_b + n_cc + 1), COMPONENT, SURFACE)

@@ -44,7 +44,7 @@ from ..heating_datasets import component_stations, heating_dataset
 
 R_AIR = R_STAR / M0    # J/(kg K), the aero and heating FMUs' gas constant (1976 standard)
 GAMMA = 1.4            # the aero FMU's default ratio of specific heats
-COMPONENTS = ("ic3x_body", "ic3x_fin")
+COMPONENTS = ("ic3x_body", "ic3x_fin", "cruiser_elevon")   # the heated FE models' components
 
 #: name -> (value, unit, where it came from)
 CHOICES = {
@@ -294,7 +294,7 @@ def station_flux(component: str, history: FlightHistory, t: float, T_w) -> np.nd
 
 def heated_flight(mesh, faces, face_station, component: str, history: FlightHistory, T0,
                   times, scheme: str = "cn", dt: float | None = None, tol: float = 1e-4,
-                  flux: str = "linearised"):
+                  flux: str = "linearised", lumped: bool = False):
     """The FE conduction of ``mesh`` (:class:`hsv_cosim.builders.thermal.ThermalMesh`) along
     ``history``: the wall ``faces`` (a face-set name of ``mesh``, or an (f, k) node array) take
     the heating FMU's flux of their
@@ -312,13 +312,15 @@ def heated_flight(mesh, faces, face_station, component: str, history: FlightHist
     time: the law is evaluated only there, the step stays implicit in the flux's dependence on
     T_w (stable: an explicit flux is unstable at 0.1 s on the 1 mm TPS under leading-edge
     heating), and the error is second order in the step where the law is smooth.
-    Returns ``(t, T (k, nodes), law)``."""
+    ``lumped``: row-sum capacity (for meshes of cells far wider than thick, where the
+    consistent capacity undershoots below any physical temperature beside a sudden heating:
+    the elevon's). Returns ``(t, T (k, nodes), law)``."""
     from ..thermal import Flux, solve_transient
     nodes = mesh.face_nodes(faces)      # a name keeps the faces' quadrature cached
     law = StationFlux(component, history, face_station)
     if flux == "implicit":
         t, T = solve_transient(mesh, T0, times, [Flux(faces, law, dq_dT=law.dq_dT)],
-                               scheme=scheme, dt=dt, tol=tol)
+                               scheme=scheme, dt=dt, tol=tol, lumped=lumped)
         return t, T, law
     if flux != "linearised":
         raise ValueError(f"flux must be 'linearised' or 'implicit', not {flux!r}")
@@ -332,5 +334,5 @@ def heated_flight(mesh, faces, face_station, component: str, history: FlightHist
         step = Flux(faces, lambda t, Tf, q0=q0, dq0=dq0, Tf0=Tf0: q0 + dq0 * (Tf - Tf0),
                     dq_dT=lambda t, Tf, dq0=dq0: dq0)
         out[i] = solve_transient(mesh, T, [t1], [step], scheme=scheme, dt=dt, tol=tol, t0=t0,
-                                 newton="modified")[1][0]
+                                 newton="modified", lumped=lumped)[1][0]
     return times.copy(), out, law
