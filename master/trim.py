@@ -1,19 +1,19 @@
 """Trim over the FMUs (seed 4.2): Nelder-Mead on the cost of the residual accelerations, with
 random shaking out of local minima, through FMI calls only.
 
-**Each evaluation** sets a candidate's parameters and input values in Initialization Mode and runs
-the master's start-time fixed point through the feedthrough outputs (``Engine.initialize``, the
-same as at the start of a run); the cost reads the 6-DOF body's accelerations ``a_b`` and
-``omegadot_b`` (and whatever else the spec names). FMI 2.0 allows exactly this: in
-Initialization Mode parameters and inputs may be set again and again, and outputs read are the
-initial outputs of the values set so far. So an evaluation is the right-hand side of (4.2) at
-the start of the run the fragment will start, with no time step taken (no integration error in
-the rates, nothing to roll back) and no re-instantiation; the FMUs never leave Initialization
-Mode during a trim. What an evaluation cannot see: loads whose path runs through an FMU's state,
-such as the partitioned IC3X's fin loads, which its fin structures hand on to the body after
-their first step (with their static deformation, 4.1); a trim variable that does not move the
-residuals is refused (:func:`check_influence`). Those systems need an evaluation that steps a
-window and rolls back, with the body's initial state re-set through fmi2Reset: not done yet.
+**Each evaluation** (:mod:`.trim_step`, ``[trim] evaluation``) reads the cost's variables, the
+6-DOF body's accelerations ``a_b`` and ``omegadot_b`` and whatever else the spec names, at a
+candidate. By default (``"initialization"``) the candidate's parameters and inputs are set in
+Initialization Mode and the master's start-time fixed point is run through the feedthrough
+outputs (``Engine.initialize``, the same as at the start of a run). FMI 2.0 allows exactly this:
+in Initialization Mode parameters and inputs may be set again and again, and outputs read are
+the initial outputs of the values set so far. So an evaluation is the right-hand side of (4.2)
+at the start of the run the fragment will start, with no time step taken and no
+re-instantiation. What it cannot see: loads whose path runs through an FMU's state, such as the
+partitioned IC3X's fin loads, which its fin structures hand on to the body after their first
+step (with their static deformation, 4.1); a trim variable that does not move the residuals is
+refused (:func:`check_influence`). Those systems evaluate with ``"step"``: windows of the
+scenario's plan stepped and every FMU rolled back (:class:`.trim_step.StepEvaluation`).
 
 **The search**: :func:`scipy.optimize.minimize` (Nelder-Mead, Lagarias et al. as the seed's
 fminsearch) from the spec's initial guesses, on r_trim = sum w (a - a_desired)^2 (4.3, 4.4).
@@ -25,6 +25,7 @@ tolerance within ``agree`` (relative, plus each variable's ``atol``). Every atte
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -33,7 +34,8 @@ from scipy.optimize import minimize
 from .component import FmuError
 from .coupling import RunError
 from .run import Simulation
-from .trim_spec import ALPHA, TrimSpec
+from .trim_spec import ALPHA, Evaluation, TrimSpec
+from .trim_step import evaluation, rates
 
 
 class TrimError(RuntimeError):
@@ -56,7 +58,7 @@ class Attempt:
 @dataclass
 class TrimResult:
     """The trim: variables by name, the FMU values they set (``comp.var``), residuals
-    (value - desired, by variable), cost, and every attempt."""
+    (value - desired, by variable), cost, every attempt, and the wall time it took (s)."""
 
     variables: dict[str, float]
     values: dict[str, float]
@@ -64,6 +66,7 @@ class TrimResult:
     cost: float
     accepted: bool
     attempts: list[Attempt] = field(default_factory=list)
+    wall_time: float = 0.0
 
     @property
     def evaluations(self) -> int:
@@ -77,8 +80,10 @@ def _split(key: str) -> tuple[str, str]:
 
 class TrimProblem:
     """The residuals of trim candidates through the FMUs of ``sim``, which it puts into (and
-    keeps in) Initialization Mode; the simulation's start values are the base every candidate
-    is set over. Unknown components or variables raise KeyError naming them."""
+    keeps in) Initialization Mode, or, with step evaluation, steps and rolls back
+    (:mod:`.trim_step`); the simulation's start values are the base every candidate is set
+    over. Unknown components or variables raise KeyError naming them; :meth:`close` frees
+    what an evaluation keeps."""
 
     def __init__(self, sim: Simulation, spec: TrimSpec):
         self.sim, self.spec = sim, spec
@@ -101,6 +106,10 @@ class TrimProblem:
         self.desired = np.array([r.desired for r in spec.residuals])
         self.weights = np.array([r.weight for r in spec.residuals])
         self.flight = self._flight_condition() if ALPHA in spec.names else None
+        self.rated = np.array([r.rate for r in spec.residuals])
+        rewind = list(dict.fromkeys(_split(r.variable)[0] for r in spec.residuals if not r.rate))
+        self.evaluator = evaluation(sim, spec.evaluation, spec.targets(), rewind, spec.windows,
+                                    self.iterations)
         self.evaluations = 0
 
     def _start(self, key: str) -> float:
@@ -142,19 +151,20 @@ class TrimProblem:
 
     def residuals(self, x) -> np.ndarray:
         """Residual accelerations (value - desired, in the spec's order) at candidate ``x``."""
-        by_comp: dict[str, dict] = {}
-        for key, value in self.values(x).items():
-            comp, var = _split(key)
-            by_comp.setdefault(comp, {})[var] = value
-        for comp, values in by_comp.items():
-            self.sim.components[comp].set_start_values(values)
-        return self.current_residuals()
+        return self.current_residuals(self.values(x))
 
-    def current_residuals(self) -> np.ndarray:
-        """Residual accelerations at the values set so far (at first: the simulation's start
-        values and schedules, which is where its run starts)."""
+    def current_residuals(self, values: dict[str, float] | None = None) -> np.ndarray:
+        """Residual accelerations at the FMU ``values`` (``comp.var`` -> value) over the
+        simulation's start values and schedules (None: at those alone, which is where its run
+        starts)."""
         self.evaluations += 1
-        self.sim.engine.initialize(self.sim.experiment.start, self.iterations)
+        start, end, now = self.evaluator.evaluate(values or {}, self._read)
+        if self.rated.any():
+            now = np.where(self.rated, rates(start, end, self.evaluator.elapsed), now)
+        return now - self.desired
+
+    def _read(self) -> np.ndarray:
+        """The residual variables' current values, in the spec's order."""
         got = {c: self.sim.components[c].get(v) for c, v in self._vectors.items()}
         pos = {c: 0 for c in got}
         a = np.empty(len(self.spec.residuals))
@@ -162,7 +172,13 @@ class TrimProblem:
             comp, _ = _split(r.variable)
             a[k] = got[comp][pos[comp]]
             pos[comp] += 1
-        return a - self.desired
+        return a
+
+    def close(self):
+        """Free the FMU states the evaluator keeps (before the components close)."""
+        close = getattr(self.evaluator, "close", None)
+        if close is not None:
+            close()
 
     def cost_of(self, r: np.ndarray) -> float:
         """r_trim (4.4) of residuals ``r`` with the spec's weights."""
@@ -245,29 +261,37 @@ def check_influence(problem: TrimProblem, x0: np.ndarray) -> None:
         if np.array_equal(problem.residuals(x), base):
             dead.append(var.name)
     if dead:
+        where = ("after the evaluation's windows" if problem.spec.evaluation is Evaluation.STEP
+                 else "at the start (set in Initialization Mode)")
         raise ValueError(f"the residuals {[r.variable for r in problem.spec.residuals]} do not "
-                        f"change with the trim variables {dead} at the start (set in "
-                        "Initialization Mode): what they set reaches the residuals only through "
-                        "an FMU's state (e.g. a structure that hands on its loads after a step), "
-                        "or not at all")
+                        f"change with the trim variables {dead} {where}: what they set reaches "
+                        "the residuals only through an FMU's state (e.g. a structure that hands "
+                        "on its loads after a step: evaluation = \"step\"), or not at all")
 
 
 def trim(sim: Simulation, spec: TrimSpec, log=None) -> TrimResult:
     """Trim the system of ``sim`` (loaded, not initialized; its FMUs stay in Initialization
     Mode) to ``spec``; the result is evaluated once more at the solution. Raises ValueError
     when a trim variable does not move the residuals (:func:`check_influence`)."""
+    wall0 = time.perf_counter()
     problem = TrimProblem(sim, spec)
-    check_influence(problem, np.array([v.start for v in spec.variables]))
-    x, value, accepted, attempts = search(problem.cost, spec, log)
-    r = problem.residuals(x)
+    try:
+        check_influence(problem, np.array([v.start for v in spec.variables]))
+        x, value, accepted, attempts = search(problem.cost, spec, log)
+        r = problem.residuals(x)
+    finally:
+        problem.close()
     return TrimResult(dict(zip(spec.names, map(float, x))), problem.values(x),
                       {s.variable: float(v) for s, v in zip(spec.residuals, r)}, value, accepted,
-                      attempts)
+                      attempts, time.perf_counter() - wall0)
 
 
 def record(result: TrimResult, spec: TrimSpec) -> dict:
     """The fragment's ``[trim]`` table: the result, the tolerance, every attempt."""
     return {"accepted": result.accepted, "cost": result.cost, "tolerance": spec.tolerance,
-            "evaluations": result.evaluations, "variables": result.variables,
+            "evaluation": spec.evaluation.value,
+            **({"windows": spec.windows} if spec.evaluation is Evaluation.STEP else {}),
+            "evaluations": result.evaluations, "wall_time": round(result.wall_time, 1),
+            "variables": result.variables,
             "residuals": result.residuals,
             "attempts": [asdict(a) for a in result.attempts]}

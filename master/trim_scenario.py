@@ -70,16 +70,21 @@ def start_residuals(path, fmu_dirs=()) -> tuple[dict[str, float], float, TrimSpe
     spec = scenario_trim_spec(sc)
     with build(sc) as sim:
         problem = TrimProblem(sim, spec)
-        r = problem.current_residuals()
+        try:
+            r = problem.current_residuals()
+        finally:
+            problem.close()
     return ({s.variable: float(v) for s, v in zip(spec.residuals, r)}, problem.cost_of(r),
             spec)
 
 
 def table(result: TrimResult, spec: TrimSpec) -> str:
     """The trim table: variables, FMU values, residuals against the tolerance, the attempts."""
+    how = spec.evaluation.value + (f", {spec.windows} window(s)" if spec.windows > 1 else "")
     lines = [f"trim {'accepted' if result.accepted else 'NOT accepted'}: cost {result.cost:.3e} "
-             f"(tolerance {spec.tolerance:.1e}), {result.evaluations} FMU evaluations in "
-             f"{len(result.attempts)} Nelder-Mead runs", "", "variable          value"]
+             f"(tolerance {spec.tolerance:.1e}), {result.evaluations} FMU evaluations ({how}) "
+             f"in {len(result.attempts)} Nelder-Mead runs, {result.wall_time:.1f} s", "",
+             "variable          value"]
     lines += [f"  {n:<16}{v: .9g}" for n, v in result.variables.items()]
     lines += ["", "sets              value"]
     lines += [f"  {k:<16}{v: .9g}" for k, v in result.values.items()]

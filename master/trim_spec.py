@@ -8,6 +8,8 @@ shake = 0.1               # restart from the solution times U(1 - shake, 1 + sha
 max_attempts = 8          # Nelder-Mead runs at most
 max_evaluations = 2000    # FMU evaluations per Nelder-Mead run at most
 seed = 1                  # of the random shaking (reproducible trims)
+evaluation = "initialization"  # or "step": how a candidate is evaluated (master.trim_step)
+windows = 1               # evaluation = "step": windows of the plan stepped per evaluation
 
 [trim.flight]             # the flight condition the angle of attack "alpha" moves in (optional)
 body = "body"             # the 6-DOF body FMU: v_b0 = V (cos alpha, v, sin alpha), euler0[2] =
@@ -29,6 +31,8 @@ atol = 1e-6               # agreement floor (the variable's unit) where it is ne
 variable = "body.a_b[3]"
 desired = 0.0             # the desired-rate vector: non-zero for steady pull-ups and turns
 weight = 1.0
+rate = false              # true (evaluation = "step"): the variable's change per second over
+                          # the evaluation, e.g. a modal rate's: the modal acceleration
 ```
 Every error names the scenario file and the key.
 """
@@ -36,16 +40,24 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import Enum
 from pathlib import Path
 
 #: the trim variable that moves the angle of attack of ``[trim.flight]``
 ALPHA = "alpha"
 
 _TOP = {"tolerance", "agree", "shake", "max_attempts", "max_evaluations", "seed", "flight",
-        "variables", "residuals"}
+        "variables", "residuals", "evaluation", "windows"}
 _FLIGHT = {"body", "speed", "flight_path_angle"}
 _VARIABLE = {"name", "start", "bounds", "set", "atol"}
-_RESIDUAL = {"variable", "desired", "weight"}
+_RESIDUAL = {"variable", "desired", "weight", "rate"}
+
+
+class Evaluation(str, Enum):
+    """``[trim] evaluation``: how a candidate's residuals are read (:mod:`.trim_step`)."""
+
+    INITIALIZATION = "initialization"
+    STEP = "step"
 
 
 class TrimSpecError(ValueError):
@@ -76,11 +88,14 @@ class TrimVariable:
 
 @dataclass(frozen=True)
 class Residual:
-    """One acceleration of the cost: w (value - desired)^2."""
+    """One acceleration of the cost: w (value - desired)^2; ``rate``: the value is the
+    variable's change per second over a step evaluation (a modal rate's: the modal
+    acceleration)."""
 
     variable: str
     desired: float = 0.0
     weight: float = 1.0
+    rate: bool = False
 
 
 @dataclass(frozen=True)
@@ -94,6 +109,8 @@ class TrimSpec:
     max_attempts: int = 8
     max_evaluations: int = 2000
     seed: int = 1
+    evaluation: Evaluation = Evaluation.INITIALIZATION
+    windows: int = 1
 
     @property
     def names(self) -> list[str]:
@@ -182,9 +199,12 @@ def _variable(where: str, table, flight: Flight | None) -> TrimVariable:
 
 def _residual(where: str, table) -> Residual:
     _keys(where, table, _RESIDUAL, {"variable"})
+    rate = table.get("rate", False)
+    if not isinstance(rate, bool):
+        raise TrimSpecError(f"{where} rate = {rate!r}: give true or false")
     return Residual(_fmu_variable(where, "variable", table["variable"]),
                     _number(where, "desired", table.get("desired", 0.0)),
-                    _number(where, "weight", table.get("weight", 1.0), positive=True))
+                    _number(where, "weight", table.get("weight", 1.0), positive=True), rate)
 
 
 def _entries(where: str, tables, what: str) -> list:
@@ -225,4 +245,19 @@ def trim_spec_from_toml(table, source: Path | str) -> TrimSpec:
             "seed": _integer(where, "seed", table.get("seed", spec.seed), 0)}
     if not opts["shake"] < 1:
         raise TrimSpecError(f"{where} shake = {opts['shake']!r}: a fraction below 1 (0.1: 10 %)")
+    how = table.get("evaluation", Evaluation.INITIALIZATION.value)
+    if how not in {e.value for e in Evaluation}:
+        raise TrimSpecError(f"{where} evaluation = {how!r}: give one of "
+                            f"{[e.value for e in Evaluation]}")
+    opts["evaluation"] = Evaluation(how)
+    opts["windows"] = _integer(where, "windows", table.get("windows", 1), 1)
+    if opts["evaluation"] is not Evaluation.STEP:
+        if "windows" in table:
+            raise TrimSpecError(f"{where} windows = {table['windows']!r}: only with evaluation "
+                                f"= {Evaluation.STEP.value!r} (nothing is stepped in "
+                                "Initialization Mode)")
+        rated = [r.variable for r in residuals if r.rate]
+        if rated:
+            raise TrimSpecError(f"{where}: residuals {rated} with rate = true need evaluation = "
+                                f"{Evaluation.STEP.value!r} (a rate needs time to pass)")
     return TrimSpec(variables, residuals, flight, **opts)
