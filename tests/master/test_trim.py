@@ -16,7 +16,6 @@ import pytest
 from fmpy.util import read_csv
 from scipy.optimize import brentq
 
-from hsv_cosim.master import ssp
 from hsv_cosim.master.cli import main
 from hsv_cosim.master.scenario import ScenarioError, load_scenario, run_scenario
 from hsv_cosim.master.shipped import scenarios_dir
@@ -24,36 +23,16 @@ from hsv_cosim.master.trim import search
 from hsv_cosim.master.trim_fragment import read_fragment
 from hsv_cosim.master.trim_scenario import start_residuals, trim_scenario
 from hsv_cosim.master.trim_spec import TrimSpecError, trim_spec_from_toml
-from tests.fmu_factory import build_test_fmu
+from tests.master.trim_plant import COEF, MASS, SPEED, write_plant
 
-SLAVE = Path(__file__).resolve().parent / "slaves" / "trim_aero.py"
 G0 = 9.80665
-MASS, SPEED, ALT = 100.0, 200.0, 10000.0
-COEF = {"CN0": 0.0, "CNa": 2.0, "CNd": 0.5, "Cm0": 0.01, "Cma": -0.5, "Cmd": -1.0}
 
 
 @pytest.fixture(scope="module")
 def plant(tmp_path_factory) -> Path:
     """The folder with the test system: the 6-DOF body and the linear aero, and its .ssd."""
-    from hsv_cosim.builders import catalog, packaging
     out = tmp_path_factory.mktemp("trim_plant")
-    build_test_fmu(SLAVE, "LinearAero", out, step_size=0.01)
-    packaging.build_fmu(catalog.SPECS["SixDofBody"], out)
-    comps = {"body": ssp.Component("body", "SixDofBody.fmu", parameters={
-                 "mass": MASS, "Ixx": 1.0, "Iyy": 10.0, "Izz": 10.0, "earth_model": 0,
-                 "alt0": ALT, "v_b0[1]": SPEED}),
-             "aero": ssp.Component("aero", "LinearAero.fmu", parameters=dict(COEF))}
-    links = [ssp.Connection("body", "alpha", "aero", "alpha"),
-             ssp.Connection("body", "qbar", "aero", "qbar")]
-    links += [ssp.Connection("aero", f"{q}[{i}]", "body", f"{q}1[{i}]")
-              for q in ("F", "M") for i in (1, 2, 3)]
-    for ln in links:
-        comps[ln.start_element].connectors[ln.start_connector] = ssp.Connector(
-            ln.start_connector, "output", "Real")
-        comps[ln.end_element].connectors[ln.end_connector] = ssp.Connector(
-            ln.end_connector, "input", "Real")
-    ssp.write_system(ssp.System("trim_plant", comps, links, stop_time=1.0, step_size=0.01),
-                     out / "trim_plant.ssd")
+    write_plant(out, "trim_plant", 0.01)
     return out
 
 

@@ -29,12 +29,10 @@ from hsv_cosim.master.trim_fragment import read_fragment
 from hsv_cosim.master.trim_scenario import start_residuals, trim_scenario
 from hsv_cosim.master.trim_spec import TrimSpecError, trim_spec_from_toml
 from tests.fmu_factory import build_test_fmu
+from tests.master.trim_plant import COEF, MASS, SLAVES, SPEED, write_plant
 
-SLAVES = Path(__file__).resolve().parent / "slaves"
 G0 = 9.80665
-MASS, SPEED, ALT = 100.0, 200.0, 10000.0
 QBAR = 0.5 * 0.41351 * SPEED**2  # the 1976 standard atmosphere's density at 10 km, tabulated
-COEF = {"CN0": 0.0, "CNa": 2.0, "CNd": 0.5, "Cm0": 0.01, "Cma": -0.5, "Cmd": -1.0}
 SURFACE = {"S": 0.2, "CLa": 3.0}          # surf_aero: qbar S CLa = 4.96 kN/rad
 SPRING = {"m": 1.0, "k": 5.0e4, "c": 10.0}  # surf: 35.6 Hz, well above divergence (4.96 kN/rad)
 X_SURFACE = -1.0                          # m, the surface's root behind the CG
@@ -42,35 +40,20 @@ X_SURFACE = -1.0                          # m, the surface's root behind the CG
 
 @pytest.fixture(scope="module")
 def plant(tmp_path_factory) -> Path:
-    """The folder with the test system's FMUs and its .ssd."""
-    from hsv_cosim.builders import catalog, packaging
+    """The folder with the test system's FMUs and its .ssd: the plant of the rigid trim tests
+    with the surface's aero and structure, its root force on load port 2."""
     out = tmp_path_factory.mktemp("trim_flex_plant")
-    build_test_fmu(SLAVES / "trim_aero.py", "LinearAero", out, step_size=0.001)
     build_test_fmu(SLAVES / "trim_flex.py", "SurfaceAero", out, step_size=0.001)
     build_test_fmu(SLAVES / "trim_flex.py", "SpringSurface", out, step_size=0.001,
                    input_timing="end")
-    packaging.build_fmu(catalog.SPECS["SixDofBody"], out)
-    comps = {"body": ssp.Component("body", "SixDofBody.fmu", parameters={
-                 "mass": MASS, "Ixx": 1.0, "Iyy": 10.0, "Izz": 10.0, "earth_model": 0,
-                 "alt0": ALT, "v_b0[1]": SPEED, "r2[1]": X_SURFACE}),
-             "aero": ssp.Component("aero", "LinearAero.fmu", parameters=dict(COEF)),
-             "surf_aero": ssp.Component("surf_aero", "SurfaceAero.fmu",
+    comps = {"surf_aero": ssp.Component("surf_aero", "SurfaceAero.fmu",
                                         parameters=dict(SURFACE)),
              "surf": ssp.Component("surf", "SpringSurface.fmu", parameters=dict(SPRING))}
-    links = [ssp.Connection("body", q, a, q) for q in ("alpha", "qbar")
-             for a in ("aero", "surf_aero")]
-    links += [ssp.Connection("aero", f"{q}[{i}]", "body", f"{q}1[{i}]")
-              for q in ("F", "M") for i in (1, 2, 3)]
+    links = [ssp.Connection("body", q, "surf_aero", q) for q in ("alpha", "qbar")]
     links += [ssp.Connection("surf_aero", "Q", "surf", "Q"),
               ssp.Connection("surf", "eta", "surf_aero", "eta")]
     links += [ssp.Connection("surf", f"F_root[{i}]", "body", f"F2[{i}]") for i in (1, 2, 3)]
-    for ln in links:
-        comps[ln.start_element].connectors[ln.start_connector] = ssp.Connector(
-            ln.start_connector, "output", "Real")
-        comps[ln.end_element].connectors[ln.end_connector] = ssp.Connector(
-            ln.end_connector, "input", "Real")
-    ssp.write_system(ssp.System("trim_flex", comps, links, stop_time=1.0, step_size=0.001),
-                     out / "trim_flex.ssd")
+    write_plant(out, "trim_flex", 0.001, body={"r2[1]": X_SURFACE}, comps=comps, links=links)
     return out
 
 
