@@ -133,6 +133,14 @@ SPECS: dict[str, FmuSpec] = {
             stop_time=1.0, step_size=2e-3,
             example_inputs={"alpha_cmd": 0.0654, "alpha": 0.0479, "q": 0.01}),
         FmuSpec(
+            name="InletDrag", module="slaves.inlet_drag", cls="InletDrag",
+            description="Extra drag of a factor on the aerodynamic drag (the seed's 1.5 for "
+                        "the IC3X's undescribed scramjet inlet, 6.2.3): the aero FMU's force "
+                        "and the body's alpha, beta in, (factor - 1) D against the velocity "
+                        "out as a body-axes force for a 6-DOF load port.",
+            stop_time=1.0, step_size=1e-3,
+            example_inputs={"F_aero[1]": -2000.0, "F_aero[3]": 9000.0, "alpha": -0.07}),
+        FmuSpec(
             name="AeroFlutterPanel", module="slaves.aero", cls="AeroSurface",
             description="Piston-theory loads on the 2-D flutter panel (a simply supported strip "
                         "on the upper surface; builders/panel_datasets.py).",

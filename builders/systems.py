@@ -119,9 +119,12 @@ def ic3x_aeroelastic_finset(models_xml: Path) -> ssp.System:
     return b.system(0.0, 2.0, 0.001)
 
 
-def _add_aeroelastic(b: SystemBuilder, mds: dict, fin_set: bool = False) -> None:
+def _add_aeroelastic(b: SystemBuilder, mds: dict, fin_set: bool = False,
+                     body_aero: str = "AeroIc3xBody") -> dict:
     """The components and connections of :func:`ic3x_aeroelastic` added to ``b``; ``fin_set``:
-    the fins' aero as the one component ``aero_fins`` (AeroIc3xFinSet)."""
+    the fins' aero as the one component ``aero_fins`` (AeroIc3xFinSet); ``body_aero``: the
+    body aero FMU (a mesh level). Returns each fin's aero: ``{fin: (component, suffix of its
+    per-fin variables)}``."""
     fins = list(FIN_ROLL)
     body = _level_flight(TRIM_TERMINAL["alpha_deg"])
     for k, f in enumerate(fins):  # application points of the fin loads (ports 3-6), from the CG
@@ -130,7 +133,7 @@ def _add_aeroelastic(b: SystemBuilder, mds: dict, fin_set: bool = False) -> None
                      for i in range(3)})
     ref = _CG_REF
     b.add("body", mds["SixDofBody"], body)
-    b.add("aero", mds["AeroIc3xBody"], dict(ref, method=1))
+    b.add("aero", mds[body_aero], dict(ref, method=1))
     b.add("struct", mds["StructIc3xBody"])
     for f in fins:
         if not fin_set:
@@ -177,6 +180,7 @@ def _add_aeroelastic(b: SystemBuilder, mds: dict, fin_set: bool = False) -> None
         b.connect(f"{sf}.M_root", f"struct.M_{att}")
         b.connect(f"{sf}.F_root", f"body.F{port}")
         b.connect(f"{sf}.M_root", f"body.M{port}")
+    return fin_aero
 
 
 def ic3x_aerothermoelastic(models_xml: Path) -> ssp.System:
@@ -189,27 +193,82 @@ def ic3x_aerothermoelastic(models_xml: Path) -> ssp.System:
     temperature: builders/thermal_vehicle). The thermal ROMs start from the end of the 520 s
     cruise (their datasets' ``a_init``). Which components are stepped at which rate is the
     scenario's plan (the thermal window a multiple of the aeroelastic one)."""
-    mds = load_model_descriptions(models_xml, AEROELASTIC_FMUS + (
-        "HeatIc3xBody", "HeatIc3xFin", "ThermalIc3xBody", "ThermalIc3xFin"))
+    mds = load_model_descriptions(models_xml, AEROELASTIC_FMUS + AEROTHERMAL_FMUS)
     b = SystemBuilder("ic3x_aerothermoelastic",
                       "IC3X partitioned and heated: the aeroelastic IC3X with heating and "
                       "thermal ROMs of the body and the four fins")
-    _add_aeroelastic(b, mds)
-    for part, aero, struct, heating, rom in (
-            [("body", "aero", "struct", "HeatIc3xBody", "ThermalIc3xBody")]
-            + [(f, f"aero_{f}", f"struct_{f}", "HeatIc3xFin", "ThermalIc3xFin")
+    _add_aerothermal(b, mds, _add_aeroelastic(b, mds))
+    return b.system(0.0, 2.0, 0.01)
+
+
+AEROTHERMAL_FMUS = ("HeatIc3xBody", "HeatIc3xFin", "ThermalIc3xBody", "ThermalIc3xFin")
+
+
+def _add_aerothermal(b: SystemBuilder, mds: dict, fin_aero: dict) -> None:
+    """The heating FMUs and thermal ROMs of :func:`ic3x_aerothermoelastic` added to ``b``, on
+    the edge conditions of the body aero ``aero`` and of each fin's aero ``fin_aero[fin]``
+    (component, suffix of its per-fin variables: :func:`_add_aeroelastic`)."""
+    for part, (aero, n), struct, heating, rom in (
+            [("body", ("aero", ""), "struct", "HeatIc3xBody", "ThermalIc3xBody")]
+            + [(f, fin_aero[f], f"struct_{f}", "HeatIc3xFin", "ThermalIc3xFin")
                for f in FIN_ROLL]):
         heat, therm = f"heat_{part}", f"therm_{part}"
         b.add(heat, mds[heating])
         b.add(therm, mds[rom])
         for edge in ("p_e", "T_e", "M_e", "V_e"):
-            b.connect(f"{aero}.{edge}", f"{heat}.{edge}")
+            b.connect(f"{aero}.{edge}{n}", f"{heat}.{edge}")
         for src, dst in (("p_inf", "p_inf"), ("T_inf", "T_inf"), ("V", "V_inf")):
             b.connect(f"body.{src}", f"{heat}.{dst}")
         b.connect(f"{heat}.q_w", f"{therm}.q")   # the net flux: convection less radiation
         b.connect(f"{therm}.T_wall", f"{heat}.T_w")
         b.connect(f"{therm}.a", f"{struct}.c")
-    return b.system(0.0, 2.0, 0.01)
+
+
+#: the FMUs of :func:`ic3x_terminal`: the aerothermoelastic IC3X with the coarse body mesh and
+#: the fin set, the autopilot and the scramjet
+TERMINAL_FMUS = ("SixDofBody", "AeroIc3xBodyCoarse", "AeroIc3xFinSet", "StructIc3xBody",
+                 "StructIc3xFin") + AEROTHERMAL_FMUS + ("AutopilotIc3x", "PropIc3x")
+
+
+def ic3x_terminal(models_xml: Path) -> ssp.System:
+    """The IC3X terminal phase with all six disciplines (seed 6.2, 6.4; issue 16): the
+    aerothermoelastic IC3X of :func:`ic3x_aerothermoelastic` (6-DOF body, body aero with the
+    body's free modes, the four fins as displacement-driven sub-bodies whose stiffness follows
+    their thermal ROMs, heating and thermal ROMs of body and fins), flown by the alpha-tracking
+    autopilot (AutopilotIc3x: the body's alpha and pitch rate in, the four fin deflections and
+    rates to the fin aero), with the scramjet (PropIc3x, load port 2) on the body's freestream.
+
+    For speed the body aero is the coarse mesh level, AeroIc3xBodyCoarse (3,696 panels, 0.31x
+    the time of the 14,240-panel AeroIc3xBody; force error against the refined limit at Mach 6:
+    F_x 1.7 %, F_z 0.49 %, M_y 1.2 %, builders/aero_datasets.py), and the four fins' aero is one
+    AeroIc3xFinSet (equal to four AeroIc3xFin to 1e-12, one FMU call instead of four).
+    Measured in the default scenario (1 s, 431 wall s per simulated s on the loaded 2-core
+    machine): the coarse body aero 50 wall s per simulated s, the fin set 127.
+
+    The scramjet's fuel equivalence ratio is the scenario's: the terminal phase is unpowered
+    (seed 6.2.7: "the propulsion system is inactive"; 6.3.6: "unpropelled"), so the scenarios
+    set ``prop.phi`` to 0 and the FMU gives the drag of the unfuelled flow path (1.07 kN at
+    Mach 6 and -4 deg). That is the inlet drag that the trajectory optimiser represents by its
+    factor 1.5 on the aero drag coefficient (seed 6.2.3; builders/trajectory/polars.py,
+    INLET_DRAG_FACTOR): no FMU of this system applies that factor, so the inlet is counted once
+    (adding the factor as a force too would count it twice)."""
+    mds = load_model_descriptions(models_xml, TERMINAL_FMUS)
+    b = SystemBuilder("ic3x_terminal", "IC3X terminal phase, all six disciplines: 6-DOF body, "
+                                       "body and fin aero, body modes and fin sub-bodies, "
+                                       "heating and thermal ROMs, autopilot, scramjet")
+    fin_aero = _add_aeroelastic(b, mds, fin_set=True, body_aero="AeroIc3xBodyCoarse")
+    _add_aerothermal(b, mds, fin_aero)
+    b.add("autopilot", mds["AutopilotIc3x"])
+    b.connect("body.alpha", "autopilot.alpha")
+    b.connect("body.omega_b[2]", "autopilot.q")
+    b.connect("autopilot.delta", "aero_fins.delta")
+    b.connect("autopilot.delta_dot", "aero_fins.delta_dot")
+    b.add("prop", mds["PropIc3x"])
+    for name in ("Mach", "p_inf", "T_inf", "alpha"):
+        b.connect(f"body.{name}", f"prop.{name}")
+    b.connect("prop.F", "body.F2")
+    b.connect("prop.M", "body.M2")
+    return b.system(0.0, 37.5, 0.01)
 
 
 def _fin_root(fin: str):
@@ -360,7 +419,7 @@ def panel_flutter_clamped(models_xml: Path) -> ssp.System:
 SYSTEMS = {"ic3x_rigid_glide": ic3x_rigid_glide, "ic3x_rigid_autopilot": ic3x_rigid_autopilot,
            "ic3x_aeroelastic": ic3x_aeroelastic,
            "ic3x_aeroelastic_finset": ic3x_aeroelastic_finset,
-           "ic3x_aerothermoelastic": ic3x_aerothermoelastic,
+           "ic3x_aerothermoelastic": ic3x_aerothermoelastic, "ic3x_terminal": ic3x_terminal,
            "panel_flutter_ss": panel_flutter_ss, "panel_flutter_clamped": panel_flutter_clamped,
            "cruiser_monolithic": cruiser_monolithic, "cruiser_partitioned": cruiser_partitioned}
 

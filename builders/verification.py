@@ -91,6 +91,12 @@ BY_MODULE = {
                                             "rollback, bad input named, and the rigid IC3X "
                                             "tracking its alpha command"),
     ),
+    "slaves.inlet_drag": (
+        ("tests/builders_trajectory/test_terminal_schedule.py",
+         "through FMI at random attitudes: the total force's drag is the factor times the aero "
+         "force's, lift and side force unchanged, in wind axes built by scipy's rotations "
+         "(1e-9 of the force); the 37.5 s rigid terminal phase against the optimiser"),
+    ),
     "slaves.thermal_rom": (
         ("tests/builders_thermal/test_conduction.py", "the FE conduction that trains the ROMs "
                                                       "against analytical solutions within "

@@ -63,9 +63,18 @@ def _cmd_nesc(args) -> int:
 
 def _cmd_run(args) -> int:
     from .scenario import run_scenario
-    summary = run_scenario(Path(args.scenario), Path(args.results) if args.results else None,
-                           progress=not args.quiet, resume=Path(args.resume) if args.resume else None,
-                           fmu_dirs=[Path(d) for d in args.fmu_dir] + [default_fmu_dir()])
+    results = Path(args.results) if args.results else None
+    if args.scenario is None:  # the product's one command: the default scenario, FMUs built first
+        from .default_run import run_default
+        if args.resume or args.fmu_dir:
+            raise ValueError("--resume and --fmu-dir need a SCENARIO; 'hsv run' alone builds the "
+                             f"default scenario's FMUs into {_BUILD_DEFAULT}")
+        summary = run_default(results=results, stop=args.stop, progress=not args.quiet)
+    else:
+        summary = run_scenario(Path(args.scenario), results, progress=not args.quiet,
+                               resume=Path(args.resume) if args.resume else None,
+                               fmu_dirs=[Path(d) for d in args.fmu_dir] + [default_fmu_dir()],
+                               stop=args.stop)
     resumed = ("" if summary.get("resumed_at") is None else
                f"resumed at t = {summary['resumed_at']:.6g} s, ")
     print(f"{resumed}reached t = {summary['time']:.6g} s in {summary['windows']} windows, wall "
@@ -76,6 +85,8 @@ def _cmd_run(args) -> int:
     for w in summary["warnings"]:
         print(f"warning: {w}")
     print(f"results: {summary['results']}")
+    if summary.get("page"):
+        print(f"summary: {summary['page']}  (look at this first)")
     if summary["expectations"]:
         from .expectations import EXIT_FAILED, failed, table
         print(f"\nexpectations ({summary['junit']}):\n{table(summary['expectations'])}")
@@ -168,7 +179,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     r = sub.add_parser("run", help="run a scenario (TOML) and write results, log and summary")
     r.add_argument("scenario", metavar="SCENARIO", type=lambda s: str(scenario_path(s)),
-                   help="a scenario file, or the name of a shipped one (ic3x_rigid_glide)")
+                   nargs="?", default=None,
+                   help="a scenario file, or the name of a shipped one (ic3x_rigid_glide); "
+                        "none: the default scenario, the IC3X terminal phase with all six "
+                        f"disciplines, its FMUs built first into {_BUILD_DEFAULT}")
+    r.add_argument("--stop", type=float, default=None, metavar="T",
+                   help="stop time in place of the scenario's (a shorter run)")
     r.add_argument("--results", default=None,
                    help="results CSV (default: the scenario's; for a shipped scenario "
                         "./results/<name>.csv)")
@@ -211,6 +227,8 @@ def build_parser() -> argparse.ArgumentParser:
     trim_scenario.register(sub)
     from . import summary
     summary.register(sub)
+    from . import heated_flutter
+    heated_flutter.register(sub)
     n = sub.add_parser("nesc", help="fly NASA NESC 6-DOF check cases 1 and 2 through the 6-DOF "
                                     "FMU, plot ours against the NASA tools and give a verdict: "
                                     "a PASS/FAIL table of each quantity against its tolerance "

@@ -90,6 +90,7 @@ class Scenario:
 _TOP = {"system", "fmu_dirs", "results", "experiment", "plan", "initial", "inputs", "output",
         "description", "expect",
         "linearize", "flutter",  # the analyses' tables, read by master.linearize / .flutter
+        "heated_flutter",        # and by master.heated_flutter
         "initial_from", "trim"}  # the trim fragment a run starts from; the [trim] spec
 _OUTPUT = {"variables", "summary"}  # the keys of [output]
 
@@ -266,12 +267,15 @@ def check_expectations(scenario: Scenario, summary: dict) -> dict:
 
 
 def run_scenario(path, results: Path | None = None, progress: bool = True,
-                 resume: Path | None = None, fmu_dirs=()) -> dict:
+                 resume: Path | None = None, fmu_dirs=(), stop: float | None = None) -> dict:
     """``hsv run``: build, initialize (or resume from a checkpoint) and run; returns the summary.
+    ``stop``: a stop time in place of the scenario's (a shorter run of it).
 
     Ctrl-C stops the run at the end of the current window (:class:`master.interrupt.Interrupted`,
     results closed and kept, a checkpoint written when the FMUs can serialize their state)."""
     sc = load_scenario(path, fmu_dirs)
+    if stop is not None:
+        sc.experiment["stop"] = float(stop)
     if resume is not None:
         read_checkpoint(Path(resume))  # not a checkpoint: say so before loading any FMU
     with interrupt_guard() as guard, build(sc, results, progress) as sim:

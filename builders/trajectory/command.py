@@ -27,6 +27,10 @@ def register(subparsers) -> None:
                         "(the 6-DOF body's initial state, the autopilot's trim feed-forward and "
                         "its autopilot.alpha_cmd schedule; one case only), e.g. models_xml/"
                         "scenarios/terminal/ic3x_terminal.schedule.toml")
+    t.add_argument("--compare", default=None, metavar="RESULTS",
+                   help="a co-simulation of this case's terminal phase (the results CSV of hsv "
+                        "run ic3x_terminal_rigid): print its end point against the optimiser's "
+                        "and plot both with the seed's numbers (<stem>_cosim.png)")
     t.add_argument("--no-plot", action="store_true", help="write no figures")
     t.set_defaults(func=run)
 
@@ -55,8 +59,10 @@ def run(args) -> int:
         raise ValueError(f"--alt {args.alt} km: must be in (0, 80] km")
     if args.segments < 4:
         raise ValueError(f"--segments {args.segments}: at least 4")
-    if args.family and args.scenario_fragment:
-        raise ValueError("--scenario-fragment: the start of one case; not with --family")
+    if args.family and (args.scenario_fragment or args.compare):
+        raise ValueError("--scenario-fragment, --compare: one case; not with --family")
+    if args.compare and not Path(args.compare).is_file():
+        raise OSError(f"--compare {args.compare}: no such file")
     out = Path(args.out)
     fmu = _aero_fmu(args.fmu)
     vehicle = family.vehicle_from_fmu(fmu)
@@ -75,6 +81,8 @@ def run(args) -> int:
         if args.scenario_fragment and not failed:
             from .terminal_start import write_start_fragment
             written.append(write_start_fragment(rep, fmu, Path(args.scenario_fragment)))
+        if args.compare:
+            written += _compare(rep, Path(args.compare), out / f"{stem}_cosim.png", plot)
     r = rep.row()
     seed = family.SEED_REPRESENTATIVE
     print(f"Mach {r['mach0']:g}, {r['alt0_m'] / 1e3:.1f} km: t_f = {r['time_s']:.2f} s, range "
@@ -94,3 +102,18 @@ def run(args) -> int:
         raise RuntimeError("not converged: " + "; ".join(
             f"Mach {f['mach0']:g} at {f['alt0_m']:g} m" for f in failed))
     return 0
+
+
+def _compare(rep, results: Path, png: Path, plot: bool) -> list[Path]:
+    """Print the co-simulation's end point against the optimiser's; the figure (``plot``)."""
+    from . import tracking
+    from .family import sampled
+    r = rep.row()
+    record = {"time_s": r["time_s"], "range_m": r["range_m"], "final_mach": r["final_mach"]}
+    track = tracking.read_track(results)
+    d = tracking.compare(track, record)
+    print(f"co-simulation {results} at t = {r['time_s']:.2f} s: altitude {d['d_alt_m']:+.0f} m, "
+          f"range {d['d_range_m']:+.0f} m, Mach {d['d_mach']:+.3f} from the optimiser's end "
+          f"point; alpha error max {math.degrees(d['max_alpha_error']):.3f} deg, RMS "
+          f"{math.degrees(d['rms_alpha_error']):.3f} deg")
+    return [tracking.plot(track, sampled(rep.trajectory), record, png)] if plot else []

@@ -4,7 +4,16 @@ flown by the autopilot (issue 16 item 3).
 * the committed start fragment is what ``hsv trajectory --scenario-fragment`` generates now,
   within tolerances that let the NLP's last digits move, and its start is the optimiser's;
 * a scenario starts from it with ``initial_from``: the fragment's values over the scenario's,
-  its schedule unless the scenario gives one of the same input.
+  its schedule unless the scenario gives one of the same input;
+* the InletDrag FMU adds the seed's factor on the aero drag as the optimiser's polars do: the
+  total force's drag is the factor times the aero force's, its lift and side force unchanged
+  (wind axes built independently, by scipy's rotations);
+* the full 37.47 s terminal phase, rigid (models_xml/scenarios/ic3x_terminal_rigid.toml: 6-DOF
+  body, whole-vehicle aero, inlet drag, the autopilot on the optimised schedule): it ends
+  within a stated distance of the optimiser's end point, the distance explained term by term
+  by the point mass of (6.14)-(6.17) re-flown under the run's own alpha(t) (solve_ivp), with
+  and without the lift and drag of the fins' trim deflection, and the autopilot tracks its
+  command within a stated error.
 """
 from __future__ import annotations
 
@@ -14,11 +23,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
+from scipy.spatial.transform import Rotation
 
 from hsv_cosim.builders import ic3x_flight
-from hsv_cosim.builders.trajectory import dynamics, family, terminal_start
+from hsv_cosim.builders.trajectory import dynamics, family, terminal_start, tracking
+from hsv_cosim.builders.trajectory.polars import _FmuAero
 from hsv_cosim.fmus.physics.atmosphere import us1976
+from hsv_cosim.fmus.physics.inlet_drag import INLET_DRAG_FACTOR
 from hsv_cosim.master.scenario import ScenarioError, load_scenario
+from hsv_cosim.master.testing import run
+from tests.fmi_host import Instance
 
 REPO = Path(__file__).resolve().parents[2]
 FRAGMENT = REPO / terminal_start.FRAGMENT
@@ -96,3 +111,118 @@ def test_a_scenario_starts_from_the_fragment(tmp_path, committed):
                                                       '"a.c" = 2.0\n')
     with pytest.raises(ScenarioError, match=r"start\.toml.*\[inputs\] holds one table"):
         load_scenario(scenario)
+
+
+def test_inlet_drag_fmu_scales_the_drag_alone(built):
+    """At random attitudes and forces: the wind axes of the body axes are the body rotated by
+    -alpha about y, then by beta about z (x_w along the velocity); in them the drag (-x_w) of
+    F_aero + F is the factor times that of F_aero, lift (-z_w) and side force (y_w) the same,
+    to round-off (1e-9 of the force)."""
+    rng = np.random.default_rng(16)
+    with Instance(built["InletDrag"]) as inst:
+        inst.initialize()
+        assert inst.get(["factor"])[0] == INLET_DRAG_FACTOR == 1.5
+        for _ in range(20):
+            force = rng.uniform(-5e4, 5e4, 3)
+            alpha, beta = rng.uniform(-0.3, 0.3, 2)
+            inst.set({"F_aero[1]": force[0], "F_aero[2]": force[1], "F_aero[3]": force[2],
+                      "alpha": alpha, "beta": beta})
+            extra = inst.get(["F[1]", "F[2]", "F[3]"])
+            to_wind = Rotation.from_euler("YZ", [-alpha, beta]).inv()  # body -> wind axes
+            before, after = to_wind.apply(force), to_wind.apply(force + extra)
+            scale = np.linalg.norm(force)
+            assert after[0] == pytest.approx(INLET_DRAG_FACTOR * before[0], abs=1e-9 * scale)
+            np.testing.assert_allclose(after[1:], before[1:], atol=1e-9 * scale)
+            assert inst.get(["D_aero"])[0] == pytest.approx(-before[0], abs=1e-9 * scale)
+
+
+@pytest.fixture(scope="module")
+def terminal_run(built, tmp_path_factory):
+    """The shipped scenario, whole (1874 windows of 20 ms; about 1.5 min on a quiet core)."""
+    res = run(REPO / "models_xml" / "scenarios" / "ic3x_terminal_rigid.toml",
+              results_dir=tmp_path_factory.mktemp("terminal"),
+              fmu_dirs=[Path(built["SixDofBody"]).parent])
+    assert res.summary["stop_reached"], res.summary
+    return res
+
+
+def _fin_increments(fmu, machs=(3.0, 4.0, 5.0, 6.0), alpha=-0.05, d=0.01):
+    """dC_L/d delta and dC_D/d delta [1/rad] of the pitch deflection (fins d, d, -d, -d) at
+    ``machs`` by central differences through the aero FMU (C_D with the inlet factor)."""
+    aero = _FmuAero(fmu)
+    try:
+        def coeffs(m, delta):
+            fins = {f"delta[{k}]": s * delta for k, s in zip(range(1, 5), (1, 1, -1, -1))}
+            return np.array(aero({"Mach": m, "p_inf": 2000.0, "T_inf": 220.0,
+                                  "rho_inf": 2000.0 / (287.05 * 220.0), "alpha": alpha, **fins},
+                                 ["CL", "CD"]))
+        slopes = np.array([(coeffs(m, d) - coeffs(m, -d)) / (2 * d) for m in machs])
+    finally:
+        aero.close()
+    return np.asarray(machs), slopes[:, 0], INLET_DRAG_FACTOR * slopes[:, 1]
+
+
+def _point_mass_under(track, vehicle, fins=None, t_end=None):
+    """(6.14)-(6.17) from the optimiser's start under the run's alpha(t); ``fins``: the
+    coefficient increments of the run's pitch deflection delta(t) (:func:`_fin_increments`)
+    added to the polars. End state (h, x, v, gamma) at ``t_end``."""
+    def rhs(t, y):
+        alpha = np.interp(t, track["t"], track["alpha"])
+        aero = vehicle.aero
+        if fins is not None:
+            m_grid, dcl, dcd = fins
+            d = np.interp(t, track["t"], track["delta"])
+            aero = lambda m, a: (vehicle.aero(m, a)[0] + np.interp(m, m_grid, dcl) * d,  # noqa
+                                 vehicle.aero(m, a)[1] + np.interp(m, m_grid, dcd) * d)
+        return dynamics.rhs(y, alpha, dynamics.PointMass(aero, vehicle.s_ref, vehicle.mass))
+    y0 = [22900.0, 0.0, 6.0 * us1976(22900.0).a, 0.0]
+    return solve_ivp(rhs, (0.0, t_end), y0, rtol=1e-9, atol=1e-6, max_step=0.1).y[:, -1]
+
+
+def test_full_terminal_phase_ends_where_the_point_mass_says(built, terminal_run, committed,
+                                                            representative):
+    """End point at the optimiser's final time (37.47 s), measured: altitude +1266 m (not yet
+    down), range +1986 m, Mach +0.280 against the optimiser's (0 m, 51.17 km, 3.166). The
+    3-DOF optimiser's polars have the fins at 0; the 6-DOF trims with its fins at +0.4 to
+    +1.05 deg (trailing edges down, against the nose-down moment of the negative alpha), whose
+    lift (dC_L/d delta 2.8 at Mach 6 to 5.5 at Mach 3, on C_L about -0.6) the point mass lacks:
+    less push-over, a flatter, higher dive in thinner air. The point mass re-flown under the
+    run's own alpha(t) with that fin lift and drag lands where the run does (measured 3 m,
+    9 m, Mach 0.013), and without it where the optimiser does (-4 m, -97 m, -0.003: the
+    tracking error's part). Tolerances: against the fin-corrected point mass 100 m, 100 m,
+    Mach 0.04 (what is left: the pitch dynamics, the fin increments linear in delta and
+    sampled at 4 Mach numbers, the polars' spline); the remainder against the optimiser,
+    the tracking error's share, 100 m, 300 m, Mach 0.02; against the optimiser itself the
+    fin lift's shift with a margin of a half: 2 km, 3 km, Mach 0.45."""
+    rec = committed["trajectory"]
+    track = tracking.read_track(terminal_run.csv)
+    d = tracking.compare(track, rec)
+    assert abs(d["d_alt_m"]) < 2000.0 and abs(d["d_range_m"]) < 3000.0
+    assert abs(d["d_mach"]) < 0.45
+    vehicle = representative.trajectory.vehicle
+    t_f = rec["time_s"]
+    fins = _fin_increments(built["AeroIc3xVehicle"])
+    h, x, v, _ = _point_mass_under(track, vehicle, fins, t_f)
+    end = d["end"]
+    assert abs(end["alt"] - h) < 100.0 and abs(end["range"] - x) < 100.0
+    assert abs(end["mach"] - v / us1976(max(h, 0.0)).a) < 0.04
+    h0, x0, v0, _ = _point_mass_under(track, vehicle, None, t_f)
+    assert abs(h0) < 100.0 and abs(x0 - rec["range_m"]) < 300.0
+    assert abs(v0 / us1976(max(h0, 0.0)).a - rec["final_mach"]) < 0.02
+
+
+def test_autopilot_tracks_the_optimised_schedule(terminal_run):
+    """alpha_cmd - alpha over the whole phase, measured: RMS 0.105 deg, largest 0.53 deg, in the
+    last 3 s where the command rises fastest (0.5 deg/s) and the fins' trim falls as the
+    dynamic pressure grows eightfold: the PI loop's lag on a ramp. Tolerances: RMS 0.2 deg,
+    largest 1 deg; 0.4 deg in the first 2 s (the start's transient, measured 0.20 deg at 0.6 s:
+    the fragment's initial pitch rate is the point mass's path curvature, without the fins'
+    trim lift) and 0.1 deg from 2 to 20 s (measured 0.062 deg); the fins stay inside their
+    +-15 deg (measured 1.05 deg at most)."""
+    track = tracking.read_track(terminal_run.csv)
+    err = np.degrees(tracking.tracking_error(track))
+    t = track["t"]
+    assert np.sqrt(np.mean(err ** 2)) < 0.2 and np.max(np.abs(err)) < 1.0
+    assert np.max(np.abs(err[t < 2.0])) < 0.4
+    assert np.max(np.abs(err[(t >= 2.0) & (t <= 20.0)])) < 0.1
+    assert np.max(np.abs(np.degrees(track["delta"]))) < 15.0
