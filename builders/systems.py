@@ -73,9 +73,17 @@ def ic3x_rigid_autopilot(models_xml: Path) -> ssp.System:
     b = SystemBuilder("ic3x_rigid_autopilot", "Rigid IC3X with its alpha-tracking autopilot: "
                                               "6-DOF body, whole-vehicle shock-expansion aero, "
                                               "pitch autopilot on the fins, Mach 6 at 22.9 km")
-    b.add("body", mds["SixDofBody"], _level_flight(CRUISE["alpha_deg"]))
+    _add_rigid_autopilot(b, mds, _level_flight(CRUISE["alpha_deg"]))
+    return b.system(0.0, 3.0, 0.002, connector_order="use")
+
+
+def _add_rigid_autopilot(b: SystemBuilder, mds: dict, body: dict,
+                         autopilot: dict | None = None) -> None:
+    """The body (``body``: its parameters), the whole-vehicle aero and the autopilot
+    (``autopilot``: its parameters) of :func:`ic3x_rigid_autopilot` added to ``b``."""
+    b.add("body", mds["SixDofBody"], body)
     b.add("aero", mds["AeroIc3xVehicle"], dict(_CG_REF, method=1))
-    b.add("autopilot", mds["AutopilotIc3x"])
+    b.add("autopilot", mds["AutopilotIc3x"], autopilot)
     _feed_flight(b, "aero")
     b.connect("aero.F", "body.F1")
     b.connect("aero.M", "body.M1")
@@ -83,7 +91,34 @@ def ic3x_rigid_autopilot(models_xml: Path) -> ssp.System:
     b.connect("body.omega_b[2]", "autopilot.q")
     b.connect("autopilot.delta", "aero.delta")
     b.connect("autopilot.delta_dot", "aero.delta_dot")
-    return b.system(0.0, 3.0, 0.002, connector_order="use")
+
+
+def ic3x_terminal_rigid(models_xml: Path) -> ssp.System:
+    """The rigid IC3X flying the optimised terminal phase (issue 16 item 3): the 6-DOF body
+    (reserve-fuel mass, the optimiser's round non-rotating Earth), the whole-vehicle aero, the
+    autopilot tracking the optimised alpha schedule on the fins, and the inlet's extra drag
+    (InletDrag: the seed's factor 1.5 on the aero FMU's drag, as the trajectory's polars apply
+    it) into load port 2 at the CG. The body and the autopilot's feed-forward start where the
+    committed start fragment (:mod:`.trajectory.terminal_start`) says; the schedule and the
+    window are the scenario's (models_xml/scenarios/ic3x_terminal_rigid.toml); the default
+    experiment stops at the optimiser's final time."""
+    from .trajectory.terminal_start import committed_start
+    mds = load_model_descriptions(models_xml, ("SixDofBody", "AeroIc3xVehicle", "AutopilotIc3x",
+                                               "InletDrag"))
+    start = committed_start()
+    b = SystemBuilder("ic3x_terminal_rigid", "Rigid IC3X in its optimised terminal phase: 6-DOF "
+                                             "body, whole-vehicle aero with the inlet's extra "
+                                             "drag, alpha-tracking autopilot; Mach 6 at 22.9 km "
+                                             "to the ground")
+    of = {c: {k.partition(".")[2]: v for k, v in start["initial"].items()
+              if k.startswith(c + ".")} for c in ("body", "autopilot")}
+    _add_rigid_autopilot(b, mds, {**IC3X_MASS_TERMINAL, **of["body"]}, of["autopilot"])
+    b.add("inlet", mds["InletDrag"])
+    b.connect("aero.F", "inlet.F_aero")
+    b.connect("body.alpha", "inlet.alpha")
+    b.connect("body.beta", "inlet.beta")
+    b.connect("inlet.F", "body.F2")
+    return b.system(0.0, round(start["trajectory"]["time_s"], 2), 0.02, connector_order="use")
 
 
 def ic3x_aeroelastic(models_xml: Path) -> ssp.System:
@@ -417,6 +452,7 @@ def panel_flutter_clamped(models_xml: Path) -> ssp.System:
 
 
 SYSTEMS = {"ic3x_rigid_glide": ic3x_rigid_glide, "ic3x_rigid_autopilot": ic3x_rigid_autopilot,
+           "ic3x_terminal_rigid": ic3x_terminal_rigid,
            "ic3x_aeroelastic": ic3x_aeroelastic,
            "ic3x_aeroelastic_finset": ic3x_aeroelastic_finset,
            "ic3x_aerothermoelastic": ic3x_aerothermoelastic, "ic3x_terminal": ic3x_terminal,
