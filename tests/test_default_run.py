@@ -1,0 +1,151 @@
+"""``hsv run`` without arguments (issue 16): the default scenario, the IC3X terminal phase with
+all six disciplines (ic3x_terminal.toml), its FMUs provided by the builders, its figures.
+
+The run is cut to :data:`STOP` seconds (the scenario flies 1 s, which takes minutes): each
+10 ms thermal window takes 4-6 s of wall time on the 2-core machine under a load of 8 (about a
+quarter of that quiet), and 0.2 s are enough for the checks below, stated with their
+tolerances:
+
+* the autopilot holds the optimiser's angle of attack from the start (the fragment's trim),
+  within :data:`ALPHA_TOL`;
+* the windward wall (the upper side at the terminal phase's negative alpha), the cruise's
+  leeward side, heats up, while the cruise's windward side cools (seed 6.2.4: "inversion of the
+  maximum heating location on the fore-body" after the pitch-over);
+* every window converges (no rejection, no halving, the implicit loops under their limit);
+* the specific energy V^2/2 + g h falls at the rate the aero and scramjet FMUs' forces predict,
+  (F_aero + F_fins + F_prop) . v / m, within :data:`ENERGY_TOL`.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from fmpy.util import read_csv
+
+from hsv_cosim.builders import fmu_provider
+from hsv_cosim.master import cli, ssp
+from hsv_cosim.master.default_run import default_scenario, fmu_names, run_default
+from hsv_cosim.master.scenario import load_scenario
+
+STOP = 0.2  # s of the default scenario
+#: |alpha - alpha_cmd|: the start's feed-forward is the rigid 20k-panel vehicle's pitch balance
+#: (the fragment's delta_trim), not the flexible coarse-mesh vehicle's, so alpha leaves the
+#: schedule until the autopilot's integral takes the mismatch up: 5.2e-3 rad at 0.2 s, at most
+#: 6.2e-3 rad (0.35 s) in a 1 s run, 1.8e-3 rad at 1 s
+ALPHA_TOL = 7e-3  # rad (0.4 deg)
+#: energy rate against the FMUs' force power, relative to its peak: the fins' loads reach the
+#: body through their structures (with the fins' inertia), the derivative is a central
+#: difference of 10 ms samples, g the body's local value (measured: 0.16 %)
+ENERGY_TOL = 0.01
+
+
+@pytest.fixture(scope="module")
+def default_run(built, tmp_path_factory):
+    """The default run, :data:`STOP` s, with the session's FMUs (already built: the provider
+    keeps them); its summary, the provider's lines and the results."""
+    out = tmp_path_factory.mktemp("default_run")
+    lines: list[str] = []
+    summary = run_default(build_dir=Path(built["SixDofBody"]).parent,
+                          results=out / "ic3x_terminal.csv", stop=STOP, progress=False,
+                          report=lines.append)
+    return summary, lines, read_csv(summary["results"])
+
+
+def test_the_run_keeps_fmus_already_built_and_writes_results_and_figures(default_run):
+    summary, lines, data = default_run
+    names = fmu_names(default_scenario())
+    assert len(names) == 11
+    progress = [ln for ln in lines if ln.startswith("[")]
+    assert len(progress) == len(names)
+    assert all("up to date" in ln for ln in progress), progress
+    assert summary["stop_reached"] and data["time"][-1] == pytest.approx(STOP)
+    assert Path(summary["results"]).with_suffix(".log.jsonl").is_file()
+    assert summary["figures"] and all(Path(f).is_file() for f in summary["figures"])
+
+
+def test_the_provider_builds_what_is_missing_or_stale(tmp_path):
+    """AutopilotIc3x (no data, about 1 s to build): missing -> built; current -> kept; an FMU
+    of other code under its name -> built again."""
+    lines: list[str] = []
+    path, = fmu_provider.provide(["AutopilotIc3x"], tmp_path, lines.append)
+    assert "built" in lines[-1]
+    fmu_provider.provide(["AutopilotIc3x"], tmp_path, lines.append)
+    assert "up to date" in lines[-1]
+    fmu_provider.provide(["PropIc3x"], tmp_path, lines.append)
+    (tmp_path / "PropIc3x.fmu").replace(path)  # another FMU's code under the autopilot's name
+    fmu_provider.provide(["AutopilotIc3x"], tmp_path, lines.append)
+    assert "built" in lines[-1]
+    assert fmu_provider.is_current(fmu_provider.catalog.SPECS["AutopilotIc3x"], path)
+    with pytest.raises(KeyError, match="NoSuchFmu"):
+        fmu_provider.provide(["NoSuchFmu"], tmp_path, lines.append)
+
+
+def test_hsv_run_takes_no_scenario():
+    args = cli.build_parser().parse_args(["run"])
+    assert args.scenario is None and args.func is cli._cmd_run
+    assert cli.main(["run", "--resume", "x.checkpoint"]) == 2  # a resume needs its scenario
+
+
+def test_autopilot_tracks_the_schedule(default_run):
+    _, _, data = default_run
+    error = data["autopilot.alpha_cmd"] - data["body.alpha"]
+    assert np.max(np.abs(error)) < ALPHA_TOL
+    assert np.all(np.abs(data["autopilot.delta_pitch"]) < np.radians(15.0))
+    # it acts against the error: alpha above the command (error < 0) needs more nose-down
+    # moment, trailing edges down (delta_pitch up), and the other way round
+    change = data["autopilot.delta_pitch"][-1] - data["autopilot.delta_pitch"][0]
+    assert np.sign(change) == -np.sign(np.mean(error[len(error) // 2:]))
+
+
+def _stations(built) -> dict[str, str]:
+    """``{column: station name}`` of the recorded body wall temperatures."""
+    md = read_model_description(str(built["ThermalIc3xBody"]))
+    return {f"therm_body.{v.name}": v.description.rsplit("station ", 1)[-1]
+            for v in md.modelVariables if v.name.startswith("T_wall[")}
+
+
+def test_windward_walls_heat_and_the_cruise_windward_side_cools(default_run, built):
+    _, _, data = default_run
+    assert np.all(data["body.alpha"] < 0.0)  # nose down: the upper side faces the flow
+    upper, lower = [], []
+    for column, station in _stations(built).items():
+        if column in data.dtype.names and station != "stagnation":
+            # sectors of 45 deg about the body axis from +y towards +z (down): 225-315 is up
+            sector = int(station[-3:])
+            (upper if 225 < sector < 315 else lower if 45 < sector < 135 else []).append(column)
+    assert len(upper) >= 8 and len(lower) >= 8
+    rise = {c: data[c][-1] - data[c][0] for c in upper + lower}
+    assert all(rise[c] > 0.0 for c in upper), {c: rise[c] for c in upper}
+    assert np.mean([rise[c] for c in lower]) < np.mean([rise[c] for c in upper])
+
+
+def test_every_window_converges(default_run):
+    summary, _, _ = default_run
+    sc = load_scenario(default_scenario())
+    limits = {g: t["max_iterations"] for g, t in sc.plan["groups"].items() if "max_iterations" in t}
+    substeps = sc.plan["groups"]["aeroelastic"]["substeps"]
+    log = [json.loads(ln) for ln in
+           Path(summary["results"]).with_suffix(".log.jsonl").read_text().splitlines()]
+    assert len(log) == round(STOP / sc.experiment["step"])
+    for w in log:
+        assert w["rejections"] == [] and w["step"] == pytest.approx(sc.experiment["step"]), w
+        assert 0 < w["iterations"]["aeroelastic"] < limits["aeroelastic"] * substeps, w
+
+
+def test_energy_falls_as_the_drag_predicts(default_run):
+    _, _, data = default_run
+    sc = load_scenario(default_scenario())
+    system = ssp.read_system(sc.system_path)
+    mass = sc.initial.get("body.mass", system.components["body"].parameters["mass"])
+    t = data["time"]
+    energy = 0.5 * data["body.V"] ** 2 + data["body.g_local"] * data["body.alt"]
+    rate = np.gradient(energy, t)[1:-1]
+    force = sum(np.stack([data[f"{c}.F[{i}]"] for i in (1, 2, 3)]) for c in
+                ("aero", "aero_fins", "prop"))
+    power = np.einsum("it,it->t", force, np.stack([data[f"body.v_b[{i}]"] for i in (1, 2, 3)]))
+    predicted = (power / mass)[1:-1]
+    assert np.all(predicted < 0.0)  # drag, and no thrust: the scramjet is unfuelled
+    assert np.max(np.abs(rate - predicted)) < ENERGY_TOL * np.max(np.abs(predicted))
