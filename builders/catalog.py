@@ -11,16 +11,19 @@ from .struct_datasets import resource_maker as structure_maker
 from .thermal_rom.sample_case import sample_dataset as thermal_rom_sample
 from .thermal_vehicle.fin import rom_dataset as thermal_rom_fin
 from .thermal_vehicle.body import body_dataset as thermal_rom_body
+from .thermal_vehicle.elevon import rom_dataset as thermal_rom_elevon
+from . import heated_elevon
 
 # A flight condition inside every aero dataset's envelope: Mach 6 at 22.9 km (the IC3X cruise)
 _AERO_INPUTS = {"Mach": 6.0, "p_inf": 3168.0, "T_inf": 218.9, "rho_inf": 0.0504,
                 "alpha": 0.04, "beta": 0.01, "omega_b[2]": 0.05}
 
 
-def _aero_spec(fmu_name: str, dataset: str, copies: int = 1) -> FmuSpec:
-    """The aero FMU of ``dataset``; ``copies`` > 1: that many identical copies in one instance,
-    each mounted by its own ``mount_roll[c]`` (slaves/aero.py, N_COPIES)."""
-    ds = DATASETS[dataset]
+def _aero_spec(fmu_name: str, dataset, copies: int = 1, make_resources=None) -> FmuSpec:
+    """The aero FMU of ``dataset`` (a name in DATASETS, or a Dataset written by
+    ``make_resources``); ``copies`` > 1: that many identical copies in one instance, each
+    mounted by its own ``mount_roll[c]`` (slaves/aero.py, N_COPIES)."""
+    ds = DATASETS[dataset] if isinstance(dataset, str) else dataset
     inputs = dict(_AERO_INPUTS)
     if ds.surfaces:
         inputs.update({"delta[1]": 0.02, "delta_dot[1]": 0.1})
@@ -33,8 +36,8 @@ def _aero_spec(fmu_name: str, dataset: str, copies: int = 1) -> FmuSpec:
                     "shock-expansion with the unsteady piston-theory correction, or piston "
                     "theory per panel (Klock 2017, section 2.4); forces, moments, generalised "
                     "forces, heating-station edge conditions.",
-        make_resources=resource_maker(dataset), stop_time=1.0, step_size=1e-3,
-        example_inputs=inputs)
+        make_resources=make_resources or resource_maker(dataset), stop_time=1.0,
+        step_size=1e-3, example_inputs=inputs)
 
 def _heating_spec(fmu_name: str, component: str) -> FmuSpec:
     """A heating FMU on the stations of the aero dataset ``component`` (same order)."""
@@ -222,6 +225,28 @@ SPECS: dict[str, FmuSpec] = {
                         "(builders/thermal_vehicle/body.py).",
             make_resources=thermal_rom_body, stop_time=37.5, step_size=0.1,
             example_inputs={"q[1]": 4.0e5, "q[20]": 2.0e4, "q[100]": 1.0e4}),
+        FmuSpec(
+            name="ThermalCruiserElevon", module="slaves.thermal_rom", cls="ThermalRom",
+            description="POD thermal ROM of the AFRL cruiser's control surface (Rene 41 heat "
+                        "shield, Min-K insulation, Ti-834 skins and web core; Klock 2017, "
+                        "sections 5.1.2, 6.1.3) trained at 10 km on steady flights at Mach 3 to "
+                        "10 from the uniform 293.15 K (its coordinates about it), "
+                        "SVD-regression property ROM; the 21 HeatCruiserElevon station fluxes "
+                        "in, wall, probe and extreme temperatures out "
+                        "(builders/thermal_vehicle/elevon.py).",
+            make_resources=thermal_rom_elevon, stop_time=150.0, step_size=0.1,
+            example_inputs={"q[1]": 1.0e6, "q[2]": 2.0e5, "q[5]": 1.0e5}),
+        FmuSpec(
+            name="StructCruiserElevonHeated", module="slaves.structure",
+            cls="FreeBodyStructure",
+            description="The AFRL cruiser's control surface alone, clamped on its pivot, in its "
+                        "15 fixed-interface modes (free-body form, undamped) with its "
+                        "thermoelastic stiffness on the ThermalCruiserElevon coordinates c "
+                        "(Klock 2017, sections 2.8, 6.1.3; builders/heated_elevon.py).",
+            make_resources=heated_elevon.structure_dataset, stop_time=1.0, step_size=5e-4,
+            example_inputs={"Q[1]": 100.0, "Q[2]": -30.0, "c[1]": 100.0}),
+        _aero_spec("AeroCruiserElevonClamped", heated_elevon.AERO,
+                   make_resources=heated_elevon.aero_dataset),
     ]
 }
 

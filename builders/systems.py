@@ -443,6 +443,46 @@ def _panel_flutter(models_xml: Path, name: str, support: str, suffix: str) -> ss
     return b.system(0.0, 0.1, 2.5e-4)
 
 
+def cruiser_elevon_heating(models_xml: Path) -> ssp.System:
+    """The heated control surface of seed 6.1.3, its thermal side: the clamped elevon's aero
+    (rigid, undeflected) hands its station edge conditions to the heating, whose net fluxes
+    drive the thermal ROM, whose wall temperatures return to the heating. The flight condition
+    (10 km, the Mach number, V_inf with it) is the scenario's
+    (models_xml/scenarios/cruiser_elevon_heating.toml)."""
+    mds = load_model_descriptions(models_xml, ("AeroCruiserElevonClamped", "HeatCruiserElevon",
+                                               "ThermalCruiserElevon"))
+    b = SystemBuilder("cruiser_elevon_heating", "The AFRL cruiser's control surface heated in "
+                                                "flight: aero edge conditions, Eckert heating, "
+                                                "POD thermal ROM")
+    b.add("aero", mds["AeroCruiserElevonClamped"])
+    b.add("heat", mds["HeatCruiserElevon"])
+    b.add("thermal", mds["ThermalCruiserElevon"])
+    for edge in ("p_e", "T_e", "M_e", "V_e"):
+        b.connect(f"aero.{edge}", f"heat.{edge}")
+    b.connect("heat.q_w", "thermal.q")   # the net flux: convection less radiation
+    b.connect("thermal.T_wall", "heat.T_w")
+    return b.system(0.0, 150.0, 0.1)
+
+
+def cruiser_elevon_flutter(models_xml: Path) -> ssp.System:
+    """The heated control surface of seed 6.1.3, its aeroelastic side: the clamped elevon's
+    aero on its 15 modes, Q to the thermoelastic structure and its eta, eta_dot back (as the
+    flutter panels, :func:`_panel_flutter`); the structure's thermal coordinates c are left
+    open, set by the scenario (``hsv heated-flutter`` sets them from the heating system's
+    thermal ROM, :mod:`hsv_cosim.master.heated_flutter`)."""
+    mds = load_model_descriptions(models_xml, ("AeroCruiserElevonClamped",
+                                               "StructCruiserElevonHeated"))
+    b = SystemBuilder("cruiser_elevon_flutter", "The AFRL cruiser's control surface clamped on "
+                                                "its pivot: aero on its 15 modes and its "
+                                                "thermoelastic structure")
+    b.add("aero", mds["AeroCruiserElevonClamped"])
+    b.add("panel", mds["StructCruiserElevonHeated"], {"static_start": False})
+    for src, dst in [("aero.Q", "panel.Q"), ("panel.eta", "aero.eta"),
+                     ("panel.eta_dot", "aero.eta_dot")]:
+        b.connect(src, dst)
+    return b.system(0.0, 0.1, 5e-4)
+
+
 def panel_flutter_ss(models_xml: Path) -> ssp.System:
     return _panel_flutter(models_xml, "panel_flutter_ss", "simply supported", "")
 
@@ -457,6 +497,8 @@ SYSTEMS = {"ic3x_rigid_glide": ic3x_rigid_glide, "ic3x_rigid_autopilot": ic3x_ri
            "ic3x_aeroelastic_finset": ic3x_aeroelastic_finset,
            "ic3x_aerothermoelastic": ic3x_aerothermoelastic, "ic3x_terminal": ic3x_terminal,
            "panel_flutter_ss": panel_flutter_ss, "panel_flutter_clamped": panel_flutter_clamped,
+           "cruiser_elevon_heating": cruiser_elevon_heating,
+           "cruiser_elevon_flutter": cruiser_elevon_flutter,
            "cruiser_monolithic": cruiser_monolithic, "cruiser_partitioned": cruiser_partitioned}
 
 
