@@ -210,9 +210,26 @@ INTERPRETATIONS = {
                           "the plane of symmetry', i.e. all four fins pitch the vehicle, which is the x "
                           "configuration; Table 6.7 likewise samples all four fin deflections for the 1 deg "
                           "pitch-up manoeuvre of 6.4.4. '+' is available as an option."),
+    "seed_polar_fits": ({"CL": {1: 2.603e-1, 3: -4.456e-5, 5: 1.504e-9},
+                         "CD": {0: 8.478e-2, 2: 5.450e-3, 4: -4.908e-7}}, "alpha in deg",
+                        "The seed's Mach 6.5 fits (6.18) C_L = 2.603e-1 a^5 - 4.456e-5 a^3 + 1.504e-9 a and "
+                        "(6.19) C_D = 8.478e-2 a^6 + 5.450e-3 a^4 - 4.908e-7 a^2 + 3.482e-2 cannot describe a "
+                        "polar as printed (a in rad: C_L(10 deg) = 4e-5; in deg: 2.6e4). Read as coefficients "
+                        "listed in ascending powers under descending labels (Matlab's polyfit order reversed), "
+                        "alpha in deg ('reading R'): C_L = 0.2603 a - 4.456e-5 a^3 + 1.504e-9 a^5, C_D = "
+                        "0.08478 + 5.450e-3 a^2 - 4.908e-7 a^4; the printed constant 3.482e-2 is then the a^6 "
+                        "coefficient, impossible as printed (3.5e4 at 10 deg: it lost its exponent) and "
+                        "dropped. {power: coefficient}. The one reading used (tests/benchmarks/ic3x_polars.py)."),
     "reference_area": (math.pi * R_CYL ** 2, "m^2",
-                       "Not stated in the seed; body cross-section pi R^2 (missile convention). With it the "
-                       "seed's C_D0 = 0.0348 (eq. 6.19) is a plausible forebody wave drag."),
+                       "Not stated in the seed; body cross-section pi R^2 (missile convention), the area on "
+                       "which our coefficients are compared with the seed's fits (seed_polar_fits). On it, at "
+                       "Mach 6.5 (shock-expansion, 20k panels, separated base p = 0), our C_D0 is 0.0861 "
+                       "against the fit's 0.0848 (1.6 % above; the base alone is 2 / (gamma M^2) = 0.034) and "
+                       "our lift slope 0.147 /deg is 43 % below the fit's 0.2603 /deg. No other area "
+                       "reconciles both: the one that matches our lift to the fit (0.060 m^2, 0.60 pi R^2) "
+                       "puts our C_D0 at 0.143, 69 % above the fit's, so the area stays pi R^2 and the lift "
+                       "slope is a difference of the aerodynamic models (measured by "
+                       "tests/benchmarks/ic3x_polars.py)."),
 }
 
 

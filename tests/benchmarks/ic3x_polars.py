@@ -12,7 +12,8 @@ What it does
    beside the seed's fits (6.18), (6.19).
 2. Trim: steady level flight of the rigid vehicle at Mach 6, 22.9 km (1976 atmosphere), end of
    cruise (seed Figure 6.15), i.e. the "reserve fuel only" column of seed Table 5.3: m = 307 kg,
-   CG 2.06 m aft of the nose.  Unknowns alpha, the symmetric fin deflection delta and the thrust
+   CG 2.06 m aft of the nose (``MASS_PROPERTIES``, builders/ic3x_flight.py), the mass the
+   terminal-phase systems fly with (their ``TRIM_TERMINAL``).  Unknowns alpha, the symmetric fin deflection delta and the thrust
    T (along body x through the CG); equations: body-axis force balance in x and z and the
    pitching moment about the CG, solved together by ``scipy.optimize.root``.  Printed beside
    the seed's alpha = 2.3 deg, delta = -0.46 deg, T = 958 N, with sensitivities (mesh, local
@@ -42,15 +43,13 @@ The seed's fits, as printed (alpha not stated in unit)::
     C_L = 2.603e-1 a^5 - 4.456e-5 a^3 + 1.504e-9 a                      (6.18)
     C_D = 8.478e-2 a^6 + 5.450e-3 a^4 - 4.908e-7 a^2 + 3.482e-2         (6.19)
 
-Read literally they cannot describe the polar: with a in rad C_L(10 deg) = 4e-5 and C_D is
-constant to 1e-4; with a in deg C_L(10 deg) = 2.6e4.  The reading that makes physical sense is
-that the coefficients are listed in ascending powers under descending labels (Matlab's
-``polyfit`` order reversed) and alpha is in degrees: C_L = 0.2603 a - 4.456e-5 a^3 + 1.504e-9 a^5.
-For (6.19) the same reversal gives C_D = 8.478e-2 + 5.450e-3 a^2 - 4.908e-7 a^4 + 3.482e-2 a^6,
-whose last coefficient is impossible (3.5e4 at 10 deg) and must have lost its exponent; the
-script drops that term ("reading R") and says so on the plot.  Neither the seed's reference area
-nor that of its CFD comparison is stated; the script reports the area ratio that would make our
-lift slope equal to reading R.
+Read literally they cannot describe the polar (with a in rad C_L(10 deg) = 4e-5).  The one
+reading used, "reading R", and the reference area it is compared on (pi R^2) are stated once,
+in ``builders/geometry/ic3x.py``: ``INTERPRETATIONS['seed_polar_fits']`` (the coefficients in
+ascending powers under descending labels, alpha in deg, the impossible a^6 term of (6.19)
+dropped) and ``INTERPRETATIONS['reference_area']`` (what our C_D0 and lift slope are against
+it).  The script reports, beside them, the area ratio that would make our lift equal to
+reading R, and our C_D0 on that area, which shows that no other reference area reconciles both.
 """
 from __future__ import annotations
 
@@ -62,8 +61,8 @@ import time
 import numpy as np
 from scipy import optimize
 
-from hsv_cosim.builders.geometry import ic3x_mesh
-from hsv_cosim.builders.ic3x_flight import SEED_TRIM, TRIM_FULL
+from hsv_cosim.builders.geometry import ic3x, ic3x_mesh
+from hsv_cosim.builders.ic3x_flight import MASS_PROPERTIES, SEED_TRIM, TRIM_FULL, TRIM_TERMINAL
 from hsv_cosim.fmus.physics import panel_aero as pa
 from hsv_cosim.fmus.physics.atmosphere import R0_GEOPOTENTIAL, us1976
 
@@ -77,6 +76,8 @@ GAMMA = 1.4
 SEED_TRIM_MACH, SEED_TRIM_ALT = 6.0, 22.9e3
 #: fin -> sign of its rotation for a symmetric (pitch) deflection, see the module docstring
 PITCH_SIGNS = {"fin1": 1.0, "fin2": 1.0, "fin3": -1.0, "fin4": -1.0}
+#: (mass kg, CG m aft of the nose) of seed Table 5.3's columns
+RESERVE, FULL = (MASS_PROPERTIES[k][:2] for k in ("reserve_fuel", "fully_fueled"))
 
 
 # ----------------------------------------------------------------------------- seed fits
@@ -89,11 +90,12 @@ def seed_fit_literal(alpha_rad):
 
 
 def seed_fit_reading_r(alpha_deg):
-    """(6.18), (6.19) with the coefficients in ascending powers, alpha in deg, and the
-    impossible a^6 term of (6.19) dropped (see the module docstring)."""
+    """(6.18), (6.19) as ``ic3x.INTERPRETATIONS['seed_polar_fits']`` reads them: coefficients
+    in ascending powers, alpha in deg, the impossible a^6 term of (6.19) dropped."""
+    fits = ic3x.INTERPRETATIONS["seed_polar_fits"][0]
     a = np.asarray(alpha_deg, dtype=float)
-    cl = 2.603e-1 * a - 4.456e-5 * a ** 3 + 1.504e-9 * a ** 5
-    cd = 8.478e-2 + 5.450e-3 * a ** 2 - 4.908e-7 * a ** 4
+    cl = sum(c * a ** k for k, c in fits["CL"].items())
+    cd = sum(c * a ** k for k, c in fits["CD"].items())
     return cl, cd
 
 
@@ -126,8 +128,8 @@ def local_gravity(z):
     return G0 * (R0_GEOPOTENTIAL / (R0_GEOPOTENTIAL + z)) ** 2
 
 
-def trim(mesh, mach=SEED_TRIM_MACH, altitude=SEED_TRIM_ALT, mass=307.0, x_cg=2.06, g=G0,
-         method=pa.SHOCK_EXPANSION, guess=(math.radians(2.0), 0.0, 0.3), xtol=1e-12):
+def trim(mesh, mach=SEED_TRIM_MACH, altitude=SEED_TRIM_ALT, mass=RESERVE[0], x_cg=RESERVE[1],
+         g=G0, method=pa.SHOCK_EXPANSION, guess=(math.radians(2.0), 0.0, 0.3), xtol=1e-12):
     """Rigid steady level-flight trim: alpha, symmetric fin deflection delta [rad] and thrust T [N].
 
     Solved with ``scipy.optimize.root`` (MINPACK hybrd) in the scaled unknowns
@@ -171,7 +173,7 @@ def trim(mesh, mach=SEED_TRIM_MACH, altitude=SEED_TRIM_ALT, mass=307.0, x_cg=2.0
             "atmosphere": atm, "cg": cg, "coefficients": coef, "n_panels": mesh.n_triangles}
 
 
-def polars(mesh, mach, alphas_deg, x_cg=2.06, method=pa.SHOCK_EXPANSION):
+def polars(mesh, mach, alphas_deg, x_cg=RESERVE[1], method=pa.SHOCK_EXPANSION):
     """C_L, C_D, C_m (nose) and C_m (CG) on the mesh's reference area and length."""
     s, c, b = mesh.reference["area"], mesh.reference["length"], mesh.reference["span"]
     qbar = 0.5 * GAMMA * mach * mach  # p_inf = 1: inviscid coefficients do not depend on it
@@ -237,26 +239,32 @@ def main(argv=None):
     pos = alphas > 0.5
     area_ratio = np.sum(pol["CL"][pos] * cl_r[pos]) / np.sum(cl_r[pos] ** 2)
     cla = np.polyfit(np.radians(alphas[np.abs(alphas) <= 2]), pol["CL"][np.abs(alphas) <= 2], 1)[0]
-    print(f"our C_L,alpha (|alpha| <= 2 deg) = {cla:.3f} /rad = {cla * math.pi / 180:.4f} /deg "
-          f"(reading R: 0.2603 /deg)")
+    fits = ic3x.INTERPRETATIONS["seed_polar_fits"][0]
+    cla_deg = cla * math.pi / 180
+    print(f"our C_L,alpha (|alpha| <= 2 deg) = {cla:.3f} /rad = {cla_deg:.4f} /deg, "
+          f"{100 * (1 - cla_deg / fits['CL'][1]):.0f} % below reading R's {fits['CL'][1]} /deg "
+          "(both on pi R^2)")
     print(f"least-squares C_L(ours) / C_L(reading R), alpha > 0: {area_ratio:.3f}  -> reading R "
           f"matches our lift if its reference area were {area_ratio * mesh.reference['area']:.4f} m^2")
     print(f"C_D0: ours {pol['CD'][alphas == 0][0]:.4f} (base {2 / (GAMMA * 6.5 ** 2):.4f} of it, "
-          f"separated base p = 0); seed constant 3.482e-2, reading R 8.478e-2; on the area that "
-          f"matches the lift ours would be {pol['CD'][alphas == 0][0] / area_ratio:.4f}")
+          f"separated base p = 0); reading R {fits['CD'][0]} (the printed constant 3.482e-2 is "
+          f"its a^6 term); on the area that matches the lift ours would be "
+          f"{pol['CD'][alphas == 0][0] / area_ratio:.4f}")
     sym = max(np.max(np.abs(pol[k])) for k in ("CY", "Cl", "Cn"))
     print(f"max |C_Y|, |C_l|, |C_n| over the sweep: {sym:.1e} (beta = 0, mirror-symmetric mesh)")
 
     # trims
     print("\nRigid trim, Mach 6, 1976 atmosphere; unknowns alpha, delta (+ = trailing edges down), T")
     rows = []
-    base = dict(mach=SEED_TRIM_MACH, altitude=SEED_TRIM_ALT, mass=307.0, x_cg=2.06, g=G0)
-    cases = [("20k, 22.9 km, 307 kg, CG 2.06, g0", args.panels, base)]
+    base = dict(mach=SEED_TRIM_MACH, altitude=SEED_TRIM_ALT, mass=RESERVE[0], x_cg=RESERVE[1],
+                g=G0)
+    cases = [(f"20k, 22.9 km, {RESERVE[0]:.0f} kg, CG {RESERVE[1]}, g0", args.panels, base)]
     for n in (5000, 80000):
         cases.append((f"{n // 1000}k mesh", n, base))
     cases.append(("local g at 22.9 km", args.panels, dict(base, g=local_gravity(SEED_TRIM_ALT))))
     cases.append(("75 kft = 22.86 km", args.panels, dict(base, altitude=22860.0)))
-    cases.append(("fully fuelled 375 kg, CG 2.09", args.panels, dict(base, mass=375.0, x_cg=2.09)))
+    cases.append((f"fully fuelled {FULL[0]:.0f} kg, CG {FULL[1]}", args.panels,
+                  dict(base, mass=FULL[0], x_cg=FULL[1])))
     meshes = {args.panels: mesh}
     for label, n, kw in cases:
         m = meshes.setdefault(n, ic3x_mesh(n))
@@ -273,9 +281,11 @@ def main(argv=None):
         print(f"{label:38s} {r['alpha_deg']:9.3f} {r['delta_deg']:9.3f} {r['thrust']:8.1f}  "
               f"{r['residual_N'][0]:.1e} {r['residual_N'][1]:.1e} {r['residual_Nm']:.1e}  {r['nfev']:3d}"
               f"{'' if r['success'] else '  NOT CONVERGED: ' + r['message']}")
-    print(f"{'TRIM_FULL (builders/ic3x_flight.py)':38s} {TRIM_FULL['alpha_deg']:9.3f} "
-          f"{TRIM_FULL['delta_deg']:9.3f} {TRIM_FULL['thrust']:8.1f}  (the fully fuelled row, "
-          "rounded: the aeroelastic system starts from it)")
+    for name, tr, row in (("TRIM_TERMINAL", TRIM_TERMINAL, "first row, rounded: the aeroelastic "
+                                                          "systems start from it"),
+                          ("TRIM_FULL", TRIM_FULL, "the fully fuelled row, rounded")):
+        print(f"{name + ' (builders/ic3x_flight.py)':38s} {tr['alpha_deg']:9.3f} "
+              f"{tr['delta_deg']:9.3f} {tr['thrust']:8.1f}  ({row})")
     print(f"at the 20k trim: C_L = {r0['coefficients']['CL']:.4f}, C_D = {r0['coefficients']['CD']:.4f}, "
           f"L = {-(pa.wind_axes(r0['alpha'], 0) @ r0['loads'].force)[2]:.1f} N, "
           f"D = {-(pa.wind_axes(r0['alpha'], 0) @ r0['loads'].force)[0]:.1f} N, "
@@ -315,7 +325,7 @@ def main(argv=None):
     fig, ax = plt.subplots(figsize=(8.5, 4.8))
     ax.plot(x, lift, label="lift per unit length")
     ax.plot(x, drag, label="drag per unit length (flat base apart)")
-    ax.axvline(2.06, color="0.5", ls=":", label="CG 2.06 m")
+    ax.axvline(RESERVE[1], color="0.5", ls=":", label=f"CG {RESERVE[1]} m")
     ax.set(xlabel="distance from the nose [m]", ylabel="N/m",
            title=(f"IC3X rigid trim, Mach 6, 22.9 km, {mesh.n_triangles} panels\n"
                   f"ours: alpha {r0['alpha_deg']:.2f} deg, delta {r0['delta_deg']:.2f} deg, "

@@ -477,12 +477,25 @@ def test_ic3x_interpretations_written_down(ic3x_meshes, analytic_body):
         assert area == m.reference["area"] == pytest.approx(math.pi * R ** 2, rel=1e-14)
         assert f"R = r(1.78 m) = {R:.6f} m" in m.reference["area_is"]
 
+    def seed_polar_fits(fits):
+        # the printed coefficients of (6.18), (6.19) (listed for powers 5, 3, 1 and 6, 4, 2, 0)
+        # under the ascending powers of the reading, the last one of (6.19) dropped
+        assert fits["CL"] == dict(zip((1, 3, 5), (2.603e-1, -4.456e-5, 1.504e-9)))
+        assert fits["CD"] == dict(zip((0, 2, 4), (8.478e-2, 5.450e-3, -4.908e-7)))
+        a = np.arange(0.0, 10.5, 0.5)               # deg
+        cl = sum(c * a ** k for k, c in fits["CL"].items())
+        cd = sum(c * a ** k for k, c in fits["CD"].items())
+        # a polar: lift through zero rising nearly linearly, drag rising from a positive C_D0
+        assert cl[0] == 0.0 and np.all(np.diff(cl) > 0) and 2.0 < cl[-1] < 3.0
+        assert cd[0] > 0.0 and np.all(np.diff(cd) > 0) and cd[-1] < 1.0
+
     checks = {"nose_sphere": (nose_sphere, "m"), "x_origin": (x_origin, "m"),
               "cylinder_radius": (cylinder_radius, "m"), "base": (base, "m"),
               "fin_span": (fin_span, "m"), "fin_root_position": (fin_root_position, "m"),
               "fin_root_gap": (fin_root_gap, "m"), "fin_thickness": (fin_thickness, "m per face"),
               "fin_le_radius": (fin_le_radius, "m"), "fin_configuration": (fin_configuration, "-"),
-              "reference_area": (reference_area, "m^2")}
+              "reference_area": (reference_area, "m^2"),
+              "seed_polar_fits": (seed_polar_fits, "alpha in deg")}
     assert set(it) == set(checks)
     for key, (check, unit) in checks.items():
         value, recorded_unit, why = it[key]

@@ -30,8 +30,8 @@ from scipy.optimize import brentq, minimize_scalar
 from hsv_cosim.builders.geometry import PanelMesh, ic3x_mesh
 from hsv_cosim.fmus.physics import gas_dynamics as gd
 from hsv_cosim.fmus.physics import panel_aero as pa
-from tests.benchmarks.ic3x_polars import (PITCH_SIGNS, SEED_TRIM, deflect_fins, fin_vertex_sets,
-                                          trim)
+from tests.benchmarks.ic3x_polars import (PITCH_SIGNS, RESERVE, SEED_TRIM, deflect_fins,
+                                          fin_vertex_sets, polars, seed_fit_reading_r, trim)
 
 EPS = np.finfo(float).eps
 GAMMA = 1.4
@@ -546,10 +546,26 @@ def test_rigid_cruise_trim_coarse_mesh(meshes, capsys):
                     alpha=a, beta=0.0)
     fx = nose.force[0] + r["thrust"] - w * math.sin(a)
     fz = nose.force[2] + w * math.cos(a)
-    my = nose.moment[1] + 2.06 * w * math.cos(a)
+    my = nose.moment[1] + RESERVE[1] * w * math.cos(a)
     assert abs(fx) < 1e-6 and abs(fz) < 1e-6 and abs(my) < 1e-5
     assert abs(nose.force[1]) < 1e-9 * w and abs(nose.moment[0]) < 1e-9 * w and abs(nose.moment[2]) < 1e-9 * w
     assert 0.0 < r["alpha_deg"] < 10.0 and abs(r["delta_deg"]) < 5.0 and r["thrust"] > 0.0
+
+
+def test_ic3x_zero_lift_drag_confirms_the_one_reading_of_the_seed_fits(meshes):
+    """The seed's Mach 6.5 fits (6.19), (6.18) as ``ic3x.INTERPRETATIONS['seed_polar_fits']``
+    reads them, on the reference area pi R^2 of ``INTERPRETATIONS['reference_area']``: our
+    C_D0 (shock-expansion, separated base) equals the fit's 0.0848 to 5 % (measured 0.6 % on
+    5k panels, 1.6 % on 20k; the levels 2k-20k spread by 3 %, and the seed's SEP treats the nose
+    otherwise), where the printed constant 0.0348 is 59 % off. The lift slope on the same area
+    is 43 % below the fit's (an area ratio of 0.57, the model difference that area states):
+    between 0.5 and 0.65 of it."""
+    pol = polars(meshes[5000], 6.5, [0.0, 1.0])
+    cl, cd = pol["CL"], pol["CD"]
+    cl_fit, cd_fit = seed_fit_reading_r(np.array([0.0, 1.0]))
+    assert cd[0] == pytest.approx(cd_fit[0], rel=0.05)
+    assert abs(cd[0] / 3.482e-2 - 1.0) > 0.5
+    assert 0.5 < cl[1] / cl_fit[1] < 0.65
 
 
 def test_cross_and_column_sum_equal_numpy():
