@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xBody" guid="{32dc9b88-2d1a-e4dc-c1a3-2962e145478b}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+bd1643f895d6" description="Aerodynamic loads of the IC3X body (nose cap, power-law forebody, cylinder, base): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xBody" guid="{d0c8ae23-8e6e-a632-7f4f-893a7015100f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+99004472d9fd" description="Aerodynamic loads of the IC3X body (nose cap, power-law forebody, cylinder, base): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+bd1643f895d6" codeHash="bd1643f895d685cab4283c09fd7963f8b3f7837bf112f464c92b5fc9429367e3" bundle="hsvlib_bd1643f895d6" pythonfmu="0.7.0" dataRecipe="88382a510814ef3441ac22102dc744b493cacc137c5bcd4f95e828535c35308b"/>
+      <Build id="0.1.0+99004472d9fd" codeHash="99004472d9fd26b3e2b7ae0ab83bb52d20ceaf966c9e483f75a2a8d69c4b0253" bundle="hsvlib_99004472d9fd" pythonfmu="0.7.0" dataRecipe="9f31aeff7b8e6db1c54e3ebeebf93623fec0c670907b6da47cb8ca46483578e8"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -104,40 +104,40 @@
       <Real start="0" unit="rad/s" displayUnit="deg/s" min="-2700.0" max="2700.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta[1]" valueReference="16" description="Amplitude of shape 1: elastic mode 1 (mass-normalised) (limit: a displacement of the component's size, 3.59 m)" causality="input" variability="continuous">
-      <Real start="0" min="-19.0" max="19.0"/>
+      <Real start="0" min="-21.0" max="21.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta[2]" valueReference="17" description="Amplitude of shape 2: elastic mode 2 (mass-normalised) (limit: a displacement of the component's size, 3.59 m)" causality="input" variability="continuous">
-      <Real start="0" min="-19.0" max="19.0"/>
+      <Real start="0" min="-21.0" max="21.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta[3]" valueReference="18" description="Amplitude of shape 3: elastic mode 3 (mass-normalised) (limit: a displacement of the component's size, 3.59 m)" causality="input" variability="continuous">
-      <Real start="0" min="-19.0" max="19.0"/>
+      <Real start="0" min="-22.0" max="22.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta[4]" valueReference="19" description="Amplitude of shape 4: elastic mode 4 (mass-normalised) (limit: a displacement of the component's size, 3.59 m)" causality="input" variability="continuous">
-      <Real start="0" min="-19.0" max="19.0"/>
+      <Real start="0" min="-22.0" max="22.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta[5]" valueReference="20" description="Amplitude of shape 5: elastic mode 5 (mass-normalised) (limit: a displacement of the component's size, 3.59 m)" causality="input" variability="continuous">
-      <Real start="0" min="-45.0" max="45.0"/>
+      <Real start="0" min="-40.0" max="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta[6]" valueReference="21" description="Amplitude of shape 6: elastic mode 6 (mass-normalised) (limit: a displacement of the component's size, 3.59 m)" causality="input" variability="continuous">
-      <Real start="0" min="-19.0" max="19.0"/>
+      <Real start="0" min="-21.0" max="21.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_dot[1]" valueReference="22" description="Rate of shape 1 (limit: a surface speed of 10000 m/s)" causality="input" variability="continuous">
-      <Real start="0" min="-53000.0" max="53000.0"/>
+      <Real start="0" min="-60000.0" max="60000.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_dot[2]" valueReference="23" description="Rate of shape 2 (limit: a surface speed of 10000 m/s)" causality="input" variability="continuous">
-      <Real start="0" min="-53000.0" max="53000.0"/>
+      <Real start="0" min="-60000.0" max="60000.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_dot[3]" valueReference="24" description="Rate of shape 3 (limit: a surface speed of 10000 m/s)" causality="input" variability="continuous">
-      <Real start="0" min="-53000.0" max="53000.0"/>
+      <Real start="0" min="-61000.0" max="61000.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_dot[4]" valueReference="25" description="Rate of shape 4 (limit: a surface speed of 10000 m/s)" causality="input" variability="continuous">
-      <Real start="0" min="-53000.0" max="53000.0"/>
+      <Real start="0" min="-61000.0" max="61000.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_dot[5]" valueReference="26" description="Rate of shape 5 (limit: a surface speed of 10000 m/s)" causality="input" variability="continuous">
-      <Real start="0" min="-120000.0" max="120000.0"/>
+      <Real start="0" min="-110000.0" max="110000.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta_dot[6]" valueReference="27" description="Rate of shape 6 (limit: a surface speed of 10000 m/s)" causality="input" variability="continuous">
-      <Real start="0" min="-53000.0" max="53000.0"/>
+      <Real start="0" min="-59000.0" max="59000.0"/>
     </ScalarVariable>
     <ScalarVariable name="F[1]" valueReference="28" description="Aerodynamic force on the component, body axes, component 1" causality="output" variability="continuous">
       <Real unit="N"/>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{bbb2d651-d7cd-6e88-2644-c1125468e705}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{fbe0175b-f3ab-4c9b-d3c0-b25acef6898e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" inputTiming="end" dataRecipe="72da6c27f9a7c1c291d3030601d4fa5a0f5bbd1e643f0ff4670f016a0824cfc5"/>
+      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" inputTiming="end" dataRecipe="1b9716387336987c488f538a77def5c14c6ce20f156a70997e05f445cd445b6f"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -137,22 +137,22 @@
     <ScalarVariable name="M_att4[3]" valueReference="29" description="Interface moment on the body at fin4's root, body axes, component 3" causality="input" variability="continuous">
       <Real start="0" unit="N.m" min="-1000000000000.0" max="1000000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[1]" valueReference="30" description="Amplitude of mode 1 (vertical bending 1, 51.11 Hz)" causality="output" variability="continuous">
+    <ScalarVariable name="eta[1]" valueReference="30" description="Amplitude of mode 1 (vertical bending 1, 51.2 Hz)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="eta[2]" valueReference="31" description="Amplitude of mode 2 (lateral bending 1, 51.11 Hz)" causality="output" variability="continuous">
+    <ScalarVariable name="eta[2]" valueReference="31" description="Amplitude of mode 2 (lateral bending 1, 51.2 Hz)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="eta[3]" valueReference="32" description="Amplitude of mode 3 (vertical bending 2, 118.7 Hz)" causality="output" variability="continuous">
+    <ScalarVariable name="eta[3]" valueReference="32" description="Amplitude of mode 3 (vertical bending 2, 123.7 Hz)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="eta[4]" valueReference="33" description="Amplitude of mode 4 (lateral bending 2, 118.7 Hz)" causality="output" variability="continuous">
+    <ScalarVariable name="eta[4]" valueReference="33" description="Amplitude of mode 4 (lateral bending 2, 123.7 Hz)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="eta[5]" valueReference="34" description="Amplitude of mode 5 (torsion 1, 199.4 Hz)" causality="output" variability="continuous">
+    <ScalarVariable name="eta[5]" valueReference="34" description="Amplitude of mode 5 (torsion 1, 219 Hz)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="eta[6]" valueReference="35" description="Amplitude of mode 6 (vertical bending 3, 224.1 Hz)" causality="output" variability="continuous">
+    <ScalarVariable name="eta[6]" valueReference="35" description="Amplitude of mode 6 (vertical bending 3, 235.3 Hz)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="eta_dot[1]" valueReference="36" description="Rate of mode 1" causality="output" variability="continuous">

@@ -19,6 +19,8 @@ from . import materials
 from .frame_element import block_rotation, element_frame, element_matrices_global
 from .nodal import NodalDofs
 from .plate import IC3X_FIN
+from ..geometry import ic3x as ic3x_geometry
+from ..ic3x_flight import MASS_PROPERTIES
 
 NDOF_NODE = 6
 DOF_NAMES = ("u", "v", "w", "rx", "ry", "rz")
@@ -287,17 +289,21 @@ def cruiser_fuselage(n_per_half=20, params=None):
 
 
 # --- IC3X body, seed 5.2.1 and Table 5.3 -------------------------------------------------------
+# The geometry is the aero mesh's (builders/geometry/ic3x.py): one OML radius r(s) for both,
+# the power law (5.1) to 1.78 m and the cylinder of radius r(1.78 m) = 0.17808 m after it
+# (INTERPRETATIONS['cylinder_radius']); the mass properties are the flying vehicle's
+# (builders/ic3x_flight.py: the terminal phase's reserve-fuel column of seed Table 5.3).
+_MASS, _X_CG, _IX, _IY = MASS_PROPERTIES["reserve_fuel"]
 IC3X_BODY = {
-    # seed 5.2.1 / Table 5.3
-    "length": 3.56,            # m
-    "diameter": 0.36,          # m, cylinder
-    "x_transition": 1.78,      # m, power-law forebody to cylinder
-    "power_law": (0.126, 0.6), # r = 0.126 x^0.6 (5.1)
-    "mass_total": 375.0,       # kg, fully fuelled, whole vehicle incl. fins
-    "x_cg": 2.09,              # m aft of the nose
-    "Ix_total": 9.42,          # kg m^2 about the axis
-    "Iy_total": 345.0,         # kg m^2 about the CG (= Iz)
-    "x_fin_shaft": 3.2,        # m, fin shaft centre
+    # seed 5.2.1 / Table 5.3, through the geometry and flight definitions
+    "length": ic3x_geometry.BODY_LENGTH,      # m
+    "radius": ic3x_geometry.radius,           # m, r(s) of the OML (s m aft of the nose)
+    "cylinder_radius": ic3x_geometry.R_CYL,   # m, aft of 1.78 m
+    "mass_total": _MASS,       # kg, reserve fuel (terminal phase), whole vehicle incl. fins
+    "x_cg": _X_CG,             # m aft of the nose
+    "Ix_total": _IX,           # kg m^2 about the axis
+    "Iy_total": _IY,           # kg m^2 about the CG (= Iz)
+    "x_fin_shaft": ic3x_geometry.FIN_SHAFT_X,  # m, fin shaft centre
     "ballast_length": 0.20,    # m, solid tungsten nose ballast
     # choices
     "t_skin": 2.2e-3,          # m, uniform monocoque thickness
@@ -307,14 +313,17 @@ IC3X_SHAFT_FROM_LE = IC3X_FIN["shaft_from_le"]   # m, fin shaft axis aft of the 
 IC3X_BODY_CHOICES = {
     "t_skin": "2.2 mm uniform Ti-6Al-4V monocoque: the mean of the 1.3-3.1 mm range of seed "
               "5.2.1 (the optimised distribution is only in a figure).",
-    "section": "thin-walled circular tube of the OML radius (EI = E pi r^3 t, GJ = G 2 pi r^3 t, "
-               "EA = E 2 pi r t) aft of the ballast; solid tungsten section over the first 0.20 m "
+    "section": "thin-walled circular tube of the OML radius r(s) of the aero mesh (the cylinder "
+               "r(1.78 m) = 0.17808 m, not the 0.18 m of the rounded 0.36 m diameter, which "
+               "made EI and GJ 3.3 % higher and left a 1.9 mm step at 1.78 m; "
+               "EI = E pi r^3 t, GJ = G 2 pi r^3 t, EA = E 2 pi r t) aft of the ballast; solid tungsten section over the first 0.20 m "
                "(seed: 'a solid tungsten ballast that forms the first 20 cm of the nose'); the "
                "10 mm nose hemisphere is ignored; the TPS (Acusil-II, E = 0.01 GPa, seed 5.2.2) "
                "and the internal stiffeners carry no load here.",
     "mass": "shell (rho of Table 5.5) + ballast + a non-structural distribution a + b s + c s^2 "
             "fitted so that body + 4 fins (point masses at the shaft station) reproduce Table "
-            "5.3's fully fuelled mass, CG and pitch inertia exactly; the steel casing is not "
+            "5.3's reserve-fuel mass, CG and pitch inertia exactly (307 kg: the terminal phase "
+            "the systems fly, builders/ic3x_flight.py); the steel casing is not "
             "separate (seed: its mass is in the distributed non-structural masses).",
     "roll_inertia": "jx = shell mu r^2 + ballast mu r^2/2 + kappa^2 r^2 mu_ns, with kappa fitted "
                     "to Table 5.3's Ix (whole vehicle, fins included).",
@@ -370,9 +379,8 @@ def ic3x_body(n_elements=40, include_fin_masses=False, params=None, T=materials.
     ne = len(s) - 1
     sm = 0.5 * (s[:-1] + s[1:])
     Le = np.diff(s)
-    a0, expo = p["power_law"]
-    R = 0.5 * p["diameter"]
-    r = np.where(sm < p["x_transition"], a0 * np.maximum(sm, 1e-9) ** expo, R)
+    R = p["cylinder_radius"]
+    r = np.asarray(p["radius"](sm), dtype=float)
     t = p["t_skin"]
     ti, w = materials.TI6AL4V, materials.TUNGSTEN
     Te = np.asarray(T(sm), float) if callable(T) else np.full(ne, float(T))

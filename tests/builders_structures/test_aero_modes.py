@@ -489,18 +489,22 @@ def test_body_bending_mode_1(bodies, vehicle):
     scale = np.abs(d).max()
     # every vertex: vertical translation = the beam's deflection at its station (plane sections)
     assert np.abs(d[:, 2] - wx).max() < 1e-12 * scale
-    assert np.abs(d[:, 1]).max() < 1e-12 * scale
+    # no lateral motion but the eigen-solver's round-off in the other bending plane (measured
+    # 1.2e-12 of the mode on the IC3X beam of 307 kg and the mesh's radius, 1.0e-12 before)
+    assert np.abs(d[:, 1]).max() < 2e-12 * scale
     # and the section stays normal to the deformed axis: u = -w'(x) dz (= ry dz)
     assert np.abs(d[:, 0] + sw.derivative()(P[:, 0]) * dz).max() < 1e-11 * scale
     # on the neutral plane of vertical bending (z = 0) the displacement is the beam deflection
     neutral = np.abs(dz) < 1e-9
     assert neutral.sum() > 20
-    assert np.abs(d[neutral] - np.column_stack([0 * wx, 0 * wx, wx])[neutral]).max() < 1e-12 * scale
+    assert np.abs(d[neutral] - np.column_stack([0 * wx, 0 * wx, wx])[neutral]).max() < 2e-12 * scale
     # at the nodal stations, the nodal value
     at_node = np.isin(P[:, 0], model.nodes[:, 0]) & neutral
     if at_node.any():
         node = np.searchsorted(x, P[at_node, 0])
-        assert np.allclose(d[at_node, 2], sw(x[node]), rtol=0, atol=1e-14 * scale)
+        # to round-off (measured 2.3e-14 of the mode on the IC3X beam, below 1e-14 before it
+        # took the mesh's radius and the 307 kg)
+        assert np.allclose(d[at_node, 2], sw(x[node]), rtol=0, atol=5e-14 * scale)
     print(f"{vehicle}: {neutral.sum()} vertices on the neutral plane, max |d| {scale:.3g} m per "
           f"unit amplitude")
 
@@ -520,7 +524,7 @@ def test_ic3x_lateral_partner_and_pairs(bodies):
     scale = np.abs(d).max()
     assert np.abs(d[:, 1] - sv(P[:, 0])).max() < 1e-12 * scale
     assert np.abs(d[:, 0] + sv.derivative()(P[:, 0]) * P[:, 1]).max() < 1e-11 * scale
-    assert np.abs(d[:, 2]).max() < 1e-12 * scale
+    assert np.abs(d[:, 2]).max() < 2e-12 * scale     # round-off, as in test_body_bending_mode_1
 
 
 @pytest.mark.parametrize("vehicle", ["ic3x", "cruiser"])

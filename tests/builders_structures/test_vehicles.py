@@ -127,20 +127,29 @@ def test_fuselage_free_free_modes(fuselage_modes):
 
 # ---------------------------------------------------------------------------- IC3X body
 def test_ic3x_body_reproduces_table_5_3():
+    """The beam with the fins lumped reproduces the mass properties the systems fly with (seed
+    Table 5.3's reserve-fuel column, builders/ic3x_flight.py), on the aero mesh's radius."""
+    from hsv_cosim.builders.geometry import ic3x
+    from hsv_cosim.builders.ic3x_flight import MASS_PROPERTIES
+    mass_t, x_cg, Ix, Iy = MASS_PROPERTIES["reserve_fuel"]
     b = beam.ic3x_body(40, include_fin_masses=True)
     _, M = b.assemble()
     R = b.rigid_body_vectors()
     G = R.T @ (M @ R)
     mass = G[0, 0]
-    assert mass == pytest.approx(375.0, rel=1e-9)
+    assert mass == pytest.approx(mass_t, rel=1e-9)
     first = R[:, 0] @ (M @ _x_field(b))              # sum m x (x = -station)
     station_cg = -first / mass
     # fins are lumped at the shaft node while the fit placed them at their own CG: ~1 mm
-    assert station_cg == pytest.approx(2.09, abs=3e-3)
+    assert station_cg == pytest.approx(x_cg, abs=3e-3)
     Iy_nose = G[4, 4]                                # about the nose (origin)
     Iy_cg = Iy_nose - mass * station_cg**2
-    assert Iy_cg == pytest.approx(345.0, rel=5e-3)
-    assert G[3, 3] == pytest.approx(9.42, rel=1e-9)
+    assert Iy_cg == pytest.approx(Iy, rel=5e-3)
+    assert G[3, 3] == pytest.approx(Ix, rel=1e-9)
+    # one geometry: the beam's section radius is the OML's at every element midpoint
+    s = b.info["stations"]
+    np.testing.assert_array_equal(b.info["radius"], ic3x.radius(0.5 * (s[1:] + s[:-1])))
+    assert b.info["radius"][-1] == ic3x.R_CYL
 
 
 def _x_field(model):
