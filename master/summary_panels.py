@@ -53,6 +53,14 @@ class RunRecord:
         instance = column.split(".", 1)[0]
         return describe_variable(column, self.info.models.get(instance), column in self.info.hold)
 
+    def description(self, column: str) -> str | None:
+        """The variable's description in its model description (None: not known)."""
+        instance, variable = column.split(".", 1)
+        md = self.info.models.get(instance)
+        v = None if md is None else next((v for v in md.modelVariables if v.name == variable),
+                                         None)
+        return None if v is None else v.description
+
     def values(self, column: str) -> np.ndarray:
         """The column in its display unit."""
         return self.quantity(column).display(self.data[column])
@@ -239,10 +247,7 @@ def temperature_panels(run: RunRecord) -> list[Panel]:
                               {"T_max": [], "T_min": [], "instances": set(), "label": None})
         g[base].append(run.values(c))
         g["instances"].add(instance)
-        md = run.info.models.get(instance)
-        v = None if md is None else next((v for v in md.modelVariables if v.name == variable),
-                                         None)
-        g["label"] = g["label"] or _material(v.description if v else None, variable)
+        g["label"] = g["label"] or _material(run.description(c), variable)
     if not groups:
         return []
     bands = []
@@ -260,10 +265,7 @@ def temperature_panels(run: RunRecord) -> list[Panel]:
 def _mode_label(run: RunRecord, column: str) -> str:
     """``struct.eta[1]`` with the mode's name from its description: ``"struct.eta[1]
     (vertical bending 1, 51.11 Hz)"``."""
-    instance, variable = column.split(".", 1)
-    md = run.info.models.get(instance)
-    v = None if md is None else next((v for v in md.modelVariables if v.name == variable), None)
-    m = re.search(r"\(([^()]*)\)\s*$", v.description or "") if v is not None else None
+    m = re.search(r"\(([^()]*)\)\s*$", run.description(column) or "")
     return f"{column} ({m.group(1)})" if m else column
 
 

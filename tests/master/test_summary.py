@@ -22,7 +22,8 @@ from hsv_cosim.master.expectations import evaluate
 from hsv_cosim.master.plots import RunInfo, read_window_log
 from hsv_cosim.master.scenario import load_scenario, run_scenario
 from hsv_cosim.master.summary import write_summary
-from hsv_cosim.master.summary_panels import RunRecord, attitude_panels, ground_track
+from hsv_cosim.master.summary_panels import (RunRecord, attitude_panels, ground_track,
+                                            track_distance)
 from hsv_cosim.master.testing import run
 
 from .test_plots import _saved_figures
@@ -246,3 +247,9 @@ def test_alpha_command_from_the_scenario_schedule_when_not_recorded(tmp_path):
     assert command.hold and command.dashed
     np.testing.assert_allclose(command.time, [0.0, 0.1, 0.15, 0.2, 0.3, 0.4])
     np.testing.assert_allclose(command.values, [0.04, 0.04, 0.06, 0.06, 0.06, 0.06])
+
+
+def test_track_distance_without_lat_lon():
+    """Without lat, lon the range is the horizontal NED speed integrated: 3-4-5 m/s for 2 s."""
+    t = np.linspace(0.0, 2.0, 9)
+    np.testing.assert_allclose(track_distance(t, 3.0 + 0 * t, -4.0 + 0 * t), 5.0 * t)
