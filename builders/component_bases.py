@@ -55,7 +55,7 @@ def ic3x_fin_basis(n_panels: int = VEHICLE_PANELS):
     mesh = vehicle_mesh("ic3x", n_panels)
     from .structures import materials, thermoelastic as th
 
-    def thermal_loads(model, free):
+    def thermal_loads(model):
         te = th.ThermoelasticPlate(model, materials.CC_QISO,
                                    inplane=CHOICES["thermal_inplane_support"][0])
         tb = th.synthetic_fin_basis(model)
@@ -63,7 +63,7 @@ def ic3x_fin_basis(n_panels: int = VEHICLE_PANELS):
         for j in range(tb.n):
             c = np.zeros(tb.n)
             c[j] = tb.upper[j] if tb.upper[j] != 0 else tb.lower[j]
-            loads.append(te.thermal_load(*tb.temperature(c))[free])
+            loads.append(te.thermal_load(*tb.temperature(c)))
         return np.column_stack(loads)
 
     return sub_body.sub_body_basis(mesh.submesh(["fin1"]), "fin1", plate.ic3x_fin(), N_MODES,

@@ -194,7 +194,7 @@ def _sub_body_dataset(b: dict, name: str, thermal: ThermalModel | None = None) -
     basis has one), and the free-DOF index of w at the tip chord's middle node (the tip
     deflection output), with the optional ``thermal`` model."""
     K, M, free, fixed, R = b["K"], b["M"], b["free"], b["fixed"], b["R"]
-    model, phi_u = b["model"], b["phi"][free]
+    model, phi_u = b["model"], b["phi_struct"][free]   # the structure's DOFs (sub_body)
     Kuu, Kur = K[free][:, free], K[free][:, fixed] @ R
     Muu, Mur = M[free][:, free], M[free][:, fixed] @ R
     Krr = R.T @ (K[fixed][:, fixed] @ R)
@@ -204,7 +204,10 @@ def _sub_body_dataset(b: dict, name: str, thermal: ThermalModel | None = None) -
     # a node of the tip chord at mid chord, to report the tip deflection normal to the surface
     tip = np.flatnonzero(np.isclose(model.nodes[:, 1], model.nodes[:, 1].max()))
     tip_node = int(tip[np.argmin(np.abs(model.nodes[tip, 0] - model.nodes[tip, 0].mean()))])
-    tip_w = np.flatnonzero(free == nd * tip_node + 2)
+    w_dof = nd * tip_node + 2      # its plate DOF, and that DOF among the structure's DOFs
+    if b.get("T_map") is not None:  # a fin on its shaft (sub_body_basis, root='shaft')
+        w_dof = int(b["T_map"][[w_dof]].indices[0])
+    tip_w = np.flatnonzero(free == w_dof)
     return SubBodyDataset(
         name=name,
         Kuu=Kuu.toarray(), Kur=np.asarray(Kur), Muu=Muu.toarray(), Mur=np.asarray(Mur),

@@ -463,8 +463,12 @@ IC3X_FIN_CHOICES = {
             "('band'): the fin root nodes within +-10 cm of the shaft axis are clamped, i.e. a "
             "rigid root fitting on a rigid shaft. 'root' clamps the whole root chord "
             "(upper bound on stiffness). 'shaft': the band is tied rigidly to a shaft node and "
-            "a CC beam of the shaft length (2 cm diameter) runs inboard to a clamp in the "
-            "body -- the flexible-shaft bound; the real support lies in between.",
+            "a CC beam of the shaft length (2 cm diameter) runs inboard to a clamp at the body "
+            "axis (the seed's FEM: the shaft as cubic beam elements): first modes 19, 23, "
+            "29 Hz against 385 Hz clamped on the band. The sub-body bases take either "
+            "(structures.sub_body, root='shaft' restrains the shaft's inboard end); the fin "
+            "sub-body FMUs (StructIc3xFin, AeroIc3xFin, builders/component_bases.py) still "
+            "use 'band', the seed's shaft being the documented next step.",
     "material": "CC-QISO of materials.py at the reference temperature (293 K by default).",
 }
 
@@ -505,13 +509,18 @@ def ic3x_fin(n_chord=24, n_span=12, T=materials.T_REF, root="band", params=None,
     return model
 
 
-def fin_with_shaft(model, free_length=None, T=None):
-    """Tie the fin's root band rigidly to a shaft node and add the CC shaft as a beam.
+def fin_shaft_system(model, free_length=None, T=None):
+    """The fin on its carbon-carbon shaft, the shaft's inboard end kept as six DOFs.
 
-    The shaft node sits on the root line at the shaft axis; the beam runs from it inboard
-    (-y) over ``free_length`` (default the seed's 17.8 cm) to a clamp. Returns
-    ``(K, M, T_map)`` on the reduced DOFs ``[plate DOFs not in the band] + [shaft node u v w rx
-    ry rz]`` and the (ndof_plate, nred) map x_plate = T_map q.
+    The fin's root band is tied rigidly to a shaft node on the root line at the shaft axis; the
+    shaft (seed 5.2.1: 17.8 cm long, 2.0 cm diameter, solid CC; a cubic Euler-Bernoulli frame
+    element, as the seed's FEM models it) runs from it inboard (-y in the plate plane) over
+    ``free_length`` (default the seed's 17.8 cm, which is the body radius: the shaft reaches the
+    body's axis) to its inboard end. Returns ``(K, M, T_map, clamp, clamp_xy)`` on the DOFs
+    ``[plate DOFs not in the band] + [shaft node u v w rx ry rz] + [inboard end u v w rx ry
+    rz]`` (plate axes): the (ndof_plate, n) map x_plate = T_map q (zero on the inboard end's
+    columns), the indices of the inboard end's six DOFs (where a sub-body's root motion is
+    enforced) and its position in the plate plane.
     """
     g = model.info["params"]
     T = model.info["T"] if T is None else T
@@ -537,7 +546,7 @@ def fin_with_shaft(model, free_length=None, T=None):
             rows.append(base + r)
             cols.append(m0 + cc)
             vals.append(v)
-    Tm = sp.csr_matrix((vals, (rows, cols)), shape=(n, nk + 6))
+    Tm = sp.csr_matrix((vals, (rows, cols)), shape=(n, nk + 12))
     Kr = (Tm.T @ K @ Tm).tolil()
     Mr = (Tm.T @ M @ Tm).tolil()
     mat = materials.CC_QISO
@@ -545,13 +554,22 @@ def fin_with_shaft(model, free_length=None, T=None):
     area = math.pi * d * d / 4
     I = math.pi * d**4 / 64
     E, G = float(mat.E(T)), float(mat.G(T))
-    kg, mg = element_matrices_global(xs, xs + np.array([0.0, -Lf, 0.0]), (1.0, 0.0, 0.0),
-                                     E * area, G * 2 * I, E * I, E * I, mat.rho * area,
-                                     mat.rho * 2 * I)
-    sl = slice(nk, nk + 6)
-    Kr[sl, sl] = Kr[sl, sl].toarray() + kg[:6, :6]
-    Mr[sl, sl] = Mr[sl, sl].toarray() + mg[:6, :6]
-    return Kr.tocsr(), Mr.tocsr(), Tm
+    end = xs + np.array([0.0, -Lf, 0.0])
+    kg, mg = element_matrices_global(xs, end, (1.0, 0.0, 0.0), E * area, G * 2 * I, E * I,
+                                     E * I, mat.rho * area, mat.rho * 2 * I)
+    sl = slice(nk, nk + 12)
+    Kr[sl, sl] = Kr[sl, sl].toarray() + kg
+    Mr[sl, sl] = Mr[sl, sl].toarray() + mg
+    return Kr.tocsr(), Mr.tocsr(), Tm, np.arange(nk + 6, nk + 12), end[:2]
+
+
+def fin_with_shaft(model, free_length=None, T=None):
+    """The fin on its shaft clamped at the shaft's inboard end (:func:`fin_shaft_system` without
+    the inboard end's DOFs): ``(K, M, T_map)`` on ``[plate DOFs not in the band] + [shaft node
+    u v w rx ry rz]`` and the (ndof_plate, nred) map x_plate = T_map q."""
+    K, M, Tm, clamp, _ = fin_shaft_system(model, free_length, T)
+    keep = np.setdiff1d(np.arange(K.shape[0]), clamp)
+    return K[keep][:, keep], M[keep][:, keep], Tm[:, keep]
 
 
 # ----------------------------------------------------------------------------------------------

@@ -6,7 +6,11 @@ surface, so that the aero FMU's generalised forces are on exactly the structure'
 Restrained DOFs: the plate's clamped root nodes (``model.info['fixed']``), tied rigidly to the
 root point ``p0`` (the hinge point of the aero mesh, on the root chord): the six restrained
 coordinates are that point's translation t and rotation theta in body axes, and the restrained
-plate DOFs follow as ``x_r = R (t, theta)`` (:func:`root_rigid_map`).
+plate DOFs follow as ``x_r = R (t, theta)`` (:func:`root_rigid_map`). A plate built with
+``root='shaft'`` (the IC3X fin on its shaft, :func:`.plate.fin_shaft_system`) is restrained at
+the shaft's inboard end instead, moved rigidly with the root point: the structure's DOFs are
+then the shaft system's (plate DOFs off the band, the shaft node, the inboard end), and the
+basis is also returned on the plate DOFs (``phi``, for the aero mesh) through its map.
 
 Basis (:func:`sub_body_basis`): the fixed-interface elastic modes, then the static elastic shapes
 of the six rigid-body inertia loads ``K_uu^-1 (M_uu U + M_ur)`` with ``U = -K_uu^-1 K_ur R`` the
@@ -35,23 +39,48 @@ def _skew(r):
     return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
 
 
+def _rigid_row(frame, p0, xy, comp):
+    """(6,): DOF ``comp`` (0-2: u, v, w; 3-5: rotations about the plate's x, y, z axes) of the
+    plate-plane point ``xy`` for a unit rigid motion (t, theta; body axes) of ``p0``."""
+    E = np.asarray(frame["E"], dtype=float)                   # plate -> body axes
+    X = frame["origin"] + E @ np.r_[xy[0], xy[1], 0.0]
+    row = np.zeros(6)
+    if comp < 3:  # u = E^T (t + theta x (X - p0))
+        row[:3] = E[:, comp]
+        row[3:] = -(E[:, comp] @ _skew(X - np.asarray(p0, dtype=float)))
+    else:
+        row[3:] = E[:, comp - 3]
+    return row
+
+
 def root_rigid_map(model, frame, p0):
     """(n_fixed, 6): the restrained plate DOFs ``model.info['fixed']`` for a unit rigid motion
     (translation t, small rotation theta; body axes) of the root point ``p0``. ``frame`` is the
     surface's planform frame (:func:`.aero_modes.fin_frame`: ``origin``, ``E``)."""
     fixed = np.asarray(model.info["fixed"], dtype=int)
-    E = np.asarray(frame["E"], dtype=float)                   # plate -> body axes
-    p0 = np.asarray(p0, dtype=float)
-    R = np.zeros((len(fixed), 6))
-    for row, dof in enumerate(fixed):
-        node, comp = divmod(int(dof), plate.NDOF_NODE)
-        X = frame["origin"] + E @ np.r_[model.nodes[node, :2], 0.0]
-        if comp < 3:  # u = E^T (t + theta x (X - p0))
-            R[row, :3] = E[:, comp]
-            R[row, 3:] = -(E[:, comp] @ _skew(X - p0))
-        else:  # rx, ry: rotations about the plate's x and y axes
-            R[row, 3:] = E[:, comp - 3]
-    return R
+    return np.array([_rigid_row(frame, p0, model.nodes[node, :2], comp)
+                     for node, comp in (divmod(int(dof), plate.NDOF_NODE) for dof in fixed)])
+
+
+def _shaft_structure(model, frame, p0, plate_modes):
+    """The structure of a plate on its shaft (:func:`.plate.fin_shaft_system`): ``(K, M,
+    fixed, R, T_map, modes)`` with the inboard end's six DOFs restrained and moved rigidly with
+    ``p0``, and the fixed-interface modes on its DOFs in the order and signs of
+    ``plate_modes`` (those of :func:`.aero_modes.fin_modes_on_mesh` on the plate DOFs)."""
+    from . import modes as modes_mod
+    K, M, Tm, fixed, end = plate.fin_shaft_system(model)
+    R = np.array([_rigid_row(frame, p0, end, comp) for comp in range(6)])
+    free = np.setdiff1d(np.arange(K.shape[0]), fixed)
+    r = modes_mod.solve_modes(K[free][:, free], M[free][:, free], plate_modes.shape[1])
+    phi = np.zeros((K.shape[0], r.phi.shape[1]))
+    phi[free] = r.phi
+    on_plate = Tm @ phi
+    sign = np.sign(np.einsum("ij,ij->j", on_plate, plate_modes))
+    phi *= sign
+    if not np.allclose(Tm @ phi, plate_modes, rtol=0.0,
+                       atol=1e-8 * np.abs(plate_modes).max()):
+        raise RuntimeError("the shaft system's modes differ from the plate's fixed-interface modes")
+    return K.tocsr(), M.tocsr(), fixed, R, Tm, phi
 
 
 def sub_body_basis(mesh, surface: str, model, n_modes: int,
@@ -60,34 +89,44 @@ def sub_body_basis(mesh, surface: str, model, n_modes: int,
     """The sub-body model and basis of the all-movable surface ``surface`` of ``mesh`` (a mesh
     holding its group and hinge) with the plate model ``model``.
 
-    ``extra_loads(model, free) -> (n_free, k)``: further load vectors whose static shapes join
-    the basis after the inertia shapes. Returns a dict: ``model``, ``K``, ``M`` (CSR), ``free``,
-    ``fixed``, ``R`` (:func:`root_rigid_map`), ``E`` (plate -> body axes), ``p0`` and
-    ``hinge_axis`` (the aero mesh's hinge of ``surface``), ``phi`` (ndof, n) (zero at the
-    restrained DOFs), ``names``, ``freq_hz`` (of the modes; the static shapes have none),
-    ``fin_mesh`` (``mesh``), ``surface``, ``frame``.
+    ``extra_loads(model) -> (ndof_plate, k)``: further load vectors on the plate DOFs whose
+    static shapes join the basis after the inertia shapes. Returns a dict: ``model``, ``K``,
+    ``M`` (CSR, the structure's DOFs: the plate's, or the shaft system's for ``root='shaft'``),
+    ``free``, ``fixed``, ``R`` (the restrained DOFs for a unit rigid motion of ``p0``), ``E``
+    (plate -> body axes), ``p0`` and ``hinge_axis`` (the aero mesh's hinge of ``surface``),
+    ``phi_struct`` (n_dof, n) on the structure's DOFs (zero at the restrained ones), ``phi``
+    the same on the plate DOFs (= ``T_map @ phi_struct``; ``T_map`` None for a plate),
+    ``names``, ``freq_hz`` (of the modes; the static shapes have none), ``fin_mesh``
+    (``mesh``), ``surface``, ``frame``.
     """
     ms = fin_modes_on_mesh(mesh, surface, n_modes, model=model)
-    K, M = (sp.csr_matrix(a) for a in model.assemble())
-    fixed = np.asarray(model.info["fixed"], dtype=int)
-    free = np.setdiff1d(np.arange(model.ndof), fixed)
     fr = ms.info["frame"]
     E = np.column_stack([fr["e_chord"], fr["e_span"], fr["e_normal"]])
     p0 = np.asarray(mesh.hinges[surface][0], dtype=float)
-    R = root_rigid_map(model, {"origin": fr["origin"], "E": E}, p0)
+    frame = {"origin": fr["origin"], "E": E}
+    if model.info.get("root") == "shaft":
+        K, M, fixed, R, Tm, modes = _shaft_structure(model, frame, p0, ms.phi)
+    else:
+        K, M = (sp.csr_matrix(a) for a in model.assemble())
+        fixed = np.asarray(model.info["fixed"], dtype=int)
+        R, Tm, modes = root_rigid_map(model, frame, p0), None, ms.phi
+    free = np.setdiff1d(np.arange(K.shape[0]), fixed)
     Kuu, Muu = K[free][:, free].tocsc(), M[free][:, free]
     Kur, Mur = K[free][:, fixed] @ R, M[free][:, fixed] @ R
     U = -spla.splu(Kuu).solve(np.asarray(Kur))
     lu = spla.splu(Kuu)
     static = lu.solve(np.asarray(Muu @ U + Mur))
     if extra_loads is not None:
-        static = np.column_stack([static, lu.solve(np.asarray(extra_loads(model, free)))])
-    phi_u, info = ritz.combined_basis(Muu, modes=ms.phi[free], static_shapes=static)
-    phi = np.zeros((model.ndof, phi_u.shape[1]))
+        loads = np.asarray(extra_loads(model))
+        loads = loads if Tm is None else np.asarray(Tm.T @ loads)
+        static = np.column_stack([static, lu.solve(loads[free])])
+    phi_u, info = ritz.combined_basis(Muu, modes=modes[free], static_shapes=static)
+    phi = np.zeros((K.shape[0], phi_u.shape[1]))
     phi[free] = phi_u
     names = list(ms.names) + [f"{surface} static shape {j + 1} ({static_label})"
                               for j in range(phi_u.shape[1] - len(ms.names))]
     return {"model": model, "K": K, "M": M, "free": free, "fixed": fixed, "R": R, "E": E,
             "p0": p0, "hinge_axis": np.asarray(mesh.hinges[surface][1], dtype=float),
-            "phi": phi, "names": names, "freq_hz": ms.freq_hz, "fin_mesh": mesh,
-            "surface": surface, "frame": fr, "basis_info": info}
+            "phi": phi if Tm is None else np.asarray(Tm @ phi), "phi_struct": phi, "T_map": Tm,
+            "names": names, "freq_hz": ms.freq_hz, "fin_mesh": mesh, "surface": surface,
+            "frame": fr, "basis_info": info}
