@@ -9,6 +9,26 @@ terminal phase "the propulsion system is inactive and there are no changes to th
 carries the reserve-fuel column, :data:`IC3X_MASS_TERMINAL` and :data:`IC3X_CG_TERMINAL`.
 Cruise: Mach 6 at 22.9 km (75 kft), seed Figure 6.15, whose trim is alpha 2.3 deg, fins
 -0.46 deg, thrust 958 N at the end of cruise (reserve fuel).
+
+Where our IC3X still differs from the seed's (the one list; a check of every number the seed
+prints found the rest within 2 %: length, fins, mass, CG, inertias; issue 12 item 4):
+
+* Fin root: the seed's fins sit on 17.8 cm, 2.0 cm carbon-carbon shafts (5.2.1; cubic beam
+  elements in its FEM). The sub-body bases model them (structures.sub_body with a
+  ``root='shaft'`` plate: first modes 19.0, 23.0, 29.0 Hz, the lowest elastic modes of the
+  vehicle), but the fin sub-body FMUs (StructIc3xFin, AeroIc3xFin[Set]) still clamp the root
+  band on a rigid shaft (``component_bases.CHOICES['fin_root']`` is not there yet): 385 Hz.
+  Switching them needs their thermoelastic surrogate anchored on the shaft system, the FMU
+  tests' FE references on it and the aeroelastic runs re-measured (fin flutter not yet
+  checked at Mach 6, 22.9 km).
+* Body: a beam (structures.beam.ic3x_body) on the aero mesh's radius; it carries the body's
+  beam modes (first bending 51.2 Hz), not the shell modes the seed's FEM counts below 200 Hz
+  (102 modes).
+* Aerodynamics: on the reference area pi R^2 our shock-expansion C_D0 matches the seed's fit
+  (6.19) to 1.6 %, but our lift slope is 43 % below its (6.18) (geometry.ic3x.INTERPRETATIONS
+  ['seed_polar_fits'], ['reference_area']). Our rigid trim (:data:`TRIM_TERMINAL`) is within
+  1.2 % of the seed's alpha and 1.0 % of its thrust (Figure 6.15), its fin deflection 0.15 deg
+  further trailing edge up: the seed's own trim does not show the fit's steeper lift either.
 """
 from __future__ import annotations
 
