@@ -97,10 +97,10 @@ def test_a_scenario_starts_from_the_fragment(tmp_path, committed):
     (tmp_path / "terminal" / "start.toml").write_text(FRAGMENT.read_text(encoding="utf-8"))
     scenario = tmp_path / "s.toml"
     scenario.write_text('system = "x.ssd"\ninitial_from = "terminal/start.toml"\n'
-                        '[initial]\n"body.alt0" = 1000.0\n"autopilot.k_p" = 2.0\n')
+                        '[initial]\n"body.alt0" = 1000.0\n"autopilot.rate_max" = 2.0\n')
     sc = load_scenario(scenario)
     assert sc.initial["body.alt0"] == 22900.0          # the fragment's over the scenario's
-    assert sc.initial["autopilot.k_p"] == 2.0          # the scenario's own keys stay
+    assert sc.initial["autopilot.rate_max"] == 2.0     # the scenario's own keys stay
     assert sc.inputs == committed["inputs"]
     # a schedule of the same input in the scenario is the scenario's
     scenario.write_text(scenario.read_text().replace(
