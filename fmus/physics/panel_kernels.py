@@ -5,6 +5,9 @@ installed (the optional ``fast`` extra) and not disabled by the environment vari
 ``HSV_NUMBA=0``, the per-panel work runs as one compiled pass
 (:mod:`.panel_kernels_numba`, equal to the numpy path to round-off: tests/physics/
 test_panel_kernels.py); otherwise :func:`.panel_aero.loads` runs, which stays the reference.
+:func:`surface_motion` and :func:`resultants` dispatch the same way to the work around the
+loads (control-surface and root motions, per-copy resultants, hinge moments), whose numpy
+reference is :mod:`.panel_kernels_surfaces`.
 
 Compile caching: numba caches compiled code on disk keyed by the source file's path, and an FMU
 is unpacked to a new temporary folder at every instantiation, so the kernel source is copied to
@@ -25,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from . import panel_aero as pa
+from . import panel_kernels_surfaces as ps
 from .gas_dynamics import _check_mach, _max_deflection_kernel, _nu_kernel, _nu_max_kernel
 from .newtonian import modified_newtonian_cp_max
 
@@ -84,6 +88,15 @@ def available() -> bool:
     return _kernels() is not None
 
 
+def _select(compiled: bool | None):
+    """The kernels' module for ``compiled`` (None: when available), or None for numpy."""
+    kernels = _kernels() if compiled is None or compiled else None
+    if compiled and kernels is None:
+        raise ImportError("the compiled panel kernels need numba (pip install hsv-cosim[fast])"
+                          " and HSV_NUMBA not 0")
+    return kernels
+
+
 def upstream_state(mach: float, gamma: float) -> np.ndarray:
     """What the per-panel solution needs of the freestream alone: theta_max, beta_max of the
     attached shock (2.13)-(2.17), nu(M1) (2.29), nu_max, theta_min (2.28) and the modified
@@ -102,10 +115,7 @@ def loads(vertices: np.ndarray, triangles: np.ndarray, *, mach: float, p_inf: fl
           compiled: bool | None = None) -> pa.Loads:
     """:func:`.panel_aero.loads`, through the compiled kernel if ``compiled`` (default: when
     :func:`available`); ``compiled=True`` without numba raises ImportError."""
-    kernels = _kernels() if compiled is None or compiled else None
-    if compiled and kernels is None:
-        raise ImportError("the compiled panel kernels need numba (pip install hsv-cosim[fast])"
-                          " and HSV_NUMBA not 0")
+    kernels = _select(compiled)
     if kernels is None:
         return pa.loads(vertices, triangles, mach=mach, p_inf=p_inf, alpha=alpha, beta=beta,
                         method=method, vertex_velocity=vertex_velocity, a_inf=a_inf,
@@ -125,3 +135,44 @@ def loads(vertices: np.ndarray, triangles: np.ndarray, *, mach: float, p_inf: fl
         np.asarray(ref_point, dtype=float), int(method), float(mach), float(gamma),
         float(p_inf), upstream_state(mach, gamma), centroids, normals, areas, p, T, M, regime, f)
     return pa.Loads(force, moment, f, p, T, M, regime, pa.PanelGeometry(centroids, normals, areas))
+
+
+def _c(a) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=float)
+
+
+def surface_motion(x, vel, sets: ps.SurfaceSets, hinge_p, hinge_a, delta, delta_dot,
+                   root: ps.RootMotion | None, omega, ref, compiled: bool | None = None) -> None:
+    """:func:`.panel_kernels_surfaces.surface_motion` (``x``, ``vel``: C-contiguous (N, V, 3),
+    moved in place), compiled where :func:`loads` is."""
+    kernels = _select(compiled)
+    if kernels is None:
+        return ps.surface_motion(x, vel, sets, hinge_p, hinge_a, delta, delta_dot, root, omega,
+                                 ref)
+    n_cp = x.shape[0]
+    if root is None:
+        root = ps.RootMotion(np.zeros((n_cp, 3, 3)), 1.0, np.zeros((n_cp, 3)),
+                             np.zeros((n_cp, 6)), np.zeros((n_cp, 6)))
+        has_root = False
+    else:
+        has_root = True
+    kernels.surface_motion(x, vel, sets.vert_idx, sets.vert_ptr, _c(hinge_p), _c(hinge_a),
+                           _c(delta), _c(delta_dot), has_root, _c(root.mount), float(root.det),
+                           _c(root.point), _c(root.q), _c(root.q_dot), _c(omega), _c(ref))
+    return None
+
+
+def resultants(f, centroids, sets: ps.SurfaceSets, hinge_p, hinge_a, delta, root_point, ref,
+               compiled: bool | None = None) -> ps.Resultants:
+    """:func:`.panel_kernels_surfaces.resultants`, compiled where :func:`loads` is."""
+    kernels = _select(compiled)
+    if kernels is None:
+        return ps.resultants(f, centroids, sets, hinge_p, hinge_a, delta, root_point, ref)
+    n_cp, n_t = f.shape[:2]
+    out = ps.Resultants(np.empty((n_cp, 3)), np.empty((n_cp, 3)), np.empty((n_cp, 3)),
+                        np.empty((n_cp, len(sets.panels))), np.empty((n_cp, n_t, 3)))
+    has_root = root_point is not None
+    kernels.resultants(_c(f), _c(centroids), sets.panel_idx, sets.panel_ptr, _c(hinge_p),
+                       _c(hinge_a), _c(delta), has_root,
+                       _c(root_point) if has_root else np.zeros((n_cp, 3)), _c(ref), *out)
+    return out

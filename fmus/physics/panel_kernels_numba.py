@@ -177,3 +177,132 @@ def surface_loads(x, tri, vel, v_dir, inv_a, ref, method, m, g, p_inf, upstream,
         p_out[i], t_out[i], m_out[i] = p, t, m2
         f_out[i, 0], f_out[i, 1], f_out[i, 2] = f0, f1, f2
     return force, moment
+
+
+# ---------------------------------------------------------------- around the panel loads
+# The compiled twins of panel_kernels_surfaces.surface_motion and .resultants: the same
+# formulas (Rodrigues' matrix, cross products, sums), one pass per copy and surface.
+
+@numba.njit(**_JIT)
+def _rotation(a, angle):
+    """Rodrigues' matrix cos I + sin [a]x + (1 - cos) a a^T for the unit axis ``a``
+    (panel_aero.rotation_matrix)."""
+    c, s = math.cos(angle), math.sin(angle)
+    t = 1.0 - c
+    r = np.empty((3, 3))
+    r[0, 0], r[0, 1], r[0, 2] = c + t * a[0] * a[0], -s * a[2] + t * a[0] * a[1], \
+        s * a[1] + t * a[0] * a[2]
+    r[1, 0], r[1, 1], r[1, 2] = s * a[2] + t * a[1] * a[0], c + t * a[1] * a[1], \
+        -s * a[0] + t * a[1] * a[2]
+    r[2, 0], r[2, 1], r[2, 2] = -s * a[1] + t * a[2] * a[0], s * a[0] + t * a[2] * a[1], \
+        c + t * a[2] * a[2]
+    return r
+
+
+@numba.njit(**_JIT)
+def _turn(v, r, o0, o1, o2):
+    """``v`` (3,) turned by ``r`` about the point (o0, o1, o2), in place."""
+    d0, d1, d2 = v[0] - o0, v[1] - o1, v[2] - o2
+    v[0] = o0 + (d0 * r[0, 0] + d1 * r[0, 1] + d2 * r[0, 2])
+    v[1] = o1 + (d0 * r[1, 0] + d1 * r[1, 1] + d2 * r[1, 2])
+    v[2] = o2 + (d0 * r[2, 0] + d1 * r[2, 1] + d2 * r[2, 2])
+
+
+@numba.njit(**_JIT)
+def _add_rigid(v, u0, u1, u2, w0, w1, w2, l0, l1, l2):
+    """v += u + w x l, in place."""
+    v[0] += u0 + (w1 * l2 - w2 * l1)
+    v[1] += u1 + (w2 * l0 - w0 * l2)
+    v[2] += u2 + (w0 * l1 - w1 * l0)
+
+
+@numba.njit(**_JIT)
+def surface_motion(x, vel, vert_idx, vert_ptr, hinge_p, hinge_a, delta, delta_dot, has_root,
+                   mount, det, root_p, q, q_dot, omega, ref):
+    """panel_kernels_surfaces.surface_motion on ``x``, ``vel`` (N, V, 3) in place; surface k's
+    vertices ``vert_idx[vert_ptr[k]:vert_ptr[k + 1]]``; without ``has_root`` the root arrays
+    are ignored."""
+    n_cp, n_v = x.shape[0], x.shape[1]
+    n_s = vert_ptr.shape[0] - 1
+    for c in range(n_cp):
+        for k in range(n_s):
+            r = _rotation(hinge_a[c, k], delta[c, k])
+            p0, p1, p2 = hinge_p[c, k, 0], hinge_p[c, k, 1], hinge_p[c, k, 2]
+            for j in range(vert_ptr[k], vert_ptr[k + 1]):
+                _turn(x[c, vert_idx[j]], r, p0, p1, p2)
+                _turn(vel[c, vert_idx[j]], r, 0.0, 0.0, 0.0)
+        if has_root:
+            a = mount[c]
+            u, th, ud, thd = np.empty(3), np.empty(3), np.empty(3), np.empty(3)
+            for i in range(3):
+                u[i] = a[i, 0] * q[c, 0] + a[i, 1] * q[c, 1] + a[i, 2] * q[c, 2]
+                th[i] = det * (a[i, 0] * q[c, 3] + a[i, 1] * q[c, 4] + a[i, 2] * q[c, 5])
+                ud[i] = a[i, 0] * q_dot[c, 0] + a[i, 1] * q_dot[c, 1] + a[i, 2] * q_dot[c, 2]
+                thd[i] = det * (a[i, 0] * q_dot[c, 3] + a[i, 1] * q_dot[c, 4]
+                                + a[i, 2] * q_dot[c, 5])
+            for v in range(n_v):  # the lever from the deflected, not yet translated vertex
+                l0 = x[c, v, 0] - root_p[c, 0]
+                l1 = x[c, v, 1] - root_p[c, 1]
+                l2 = x[c, v, 2] - root_p[c, 2]
+                _add_rigid(x[c, v], u[0], u[1], u[2], th[0], th[1], th[2], l0, l1, l2)
+                _add_rigid(vel[c, v], ud[0], ud[1], ud[2], thd[0], thd[1], thd[2], l0, l1, l2)
+        for v in range(n_v):
+            _add_rigid(vel[c, v], 0.0, 0.0, 0.0, omega[0], omega[1], omega[2],
+                       x[c, v, 0] - ref[0], x[c, v, 1] - ref[1], x[c, v, 2] - ref[2])
+        for k in range(n_s):
+            w0, w1, w2 = (delta_dot[c, k] * hinge_a[c, k, 0], delta_dot[c, k] * hinge_a[c, k, 1],
+                          delta_dot[c, k] * hinge_a[c, k, 2])
+            for j in range(vert_ptr[k], vert_ptr[k + 1]):
+                v = vert_idx[j]
+                _add_rigid(vel[c, v], 0.0, 0.0, 0.0, w0, w1, w2, x[c, v, 0] - hinge_p[c, k, 0],
+                           x[c, v, 1] - hinge_p[c, k, 1], x[c, v, 2] - hinge_p[c, k, 2])
+
+
+@numba.njit(**_JIT)
+def _moment_sum(out, f, centroids, c, o0, o1, o2):
+    """out += sum over the panels of copy c of (centroid - o) x f."""
+    m0 = m1 = m2 = 0.0
+    for i in range(f.shape[1]):
+        r0, r1, r2 = centroids[c, i, 0] - o0, centroids[c, i, 1] - o1, centroids[c, i, 2] - o2
+        m0 += r1 * f[c, i, 2] - r2 * f[c, i, 1]
+        m1 += r2 * f[c, i, 0] - r0 * f[c, i, 2]
+        m2 += r0 * f[c, i, 1] - r1 * f[c, i, 0]
+    out[0] += m0
+    out[1] += m1
+    out[2] += m2
+
+
+@numba.njit(**_JIT)
+def resultants(f, centroids, panel_idx, panel_ptr, hinge_p, hinge_a, delta, has_root, root_p,
+               ref, force, moment, root_moment, hinge, turned):
+    """panel_kernels_surfaces.resultants into the preallocated ``force``, ``moment``,
+    ``root_moment`` (N, 3), ``hinge`` (N, S) and ``turned`` (N, T, 3)."""
+    n_cp, n_t = f.shape[0], f.shape[1]
+    n_s = panel_ptr.shape[0] - 1
+    for c in range(n_cp):
+        f0 = f1 = f2 = 0.0
+        for i in range(n_t):
+            f0 += f[c, i, 0]
+            f1 += f[c, i, 1]
+            f2 += f[c, i, 2]
+            turned[c, i, 0], turned[c, i, 1], turned[c, i, 2] = f[c, i, 0], f[c, i, 1], f[c, i, 2]
+        force[c, 0], force[c, 1], force[c, 2] = f0, f1, f2
+        moment[c, :] = 0.0
+        _moment_sum(moment[c], f, centroids, c, ref[0], ref[1], ref[2])
+        root_moment[c, :] = 0.0
+        if has_root:
+            _moment_sum(root_moment[c], f, centroids, c, root_p[c, 0], root_p[c, 1],
+                        root_p[c, 2])
+        for k in range(n_s):
+            r = _rotation(hinge_a[c, k], -delta[c, k])
+            h0, h1, h2 = hinge_p[c, k, 0], hinge_p[c, k, 1], hinge_p[c, k, 2]
+            m0 = m1 = m2 = 0.0
+            for j in range(panel_ptr[k], panel_ptr[k + 1]):
+                i = panel_idx[j]
+                r0, r1, r2 = centroids[c, i, 0] - h0, centroids[c, i, 1] - h1, \
+                    centroids[c, i, 2] - h2
+                m0 += r1 * f[c, i, 2] - r2 * f[c, i, 1]
+                m1 += r2 * f[c, i, 0] - r0 * f[c, i, 2]
+                m2 += r0 * f[c, i, 1] - r1 * f[c, i, 0]
+                _turn(turned[c, i], r, 0.0, 0.0, 0.0)
+            hinge[c, k] = m0 * hinge_a[c, k, 0] + m1 * hinge_a[c, k, 1] + m2 * hinge_a[c, k, 2]

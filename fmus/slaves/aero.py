@@ -24,8 +24,11 @@ copy ``c`` is ``delta[(c-1) n_surf + j]``), ``F`` and ``M`` are the set's totals
 outputs equal those of a one-copy FMU with the same inputs to round-off (the sums are taken in
 another order).
 
-The panel loads come from :func:`..physics.panel_kernels.loads`: the compiled kernel where numba
-is installed (``HSV_NUMBA=0`` disables it), else the numpy reference; the two agree to round-off.
+The panel loads come from :func:`..physics.panel_kernels.loads`, the surfaces' and the root's
+motions and the per-copy, root and hinge resultants from its ``surface_motion`` and
+``resultants``: the compiled kernels where numba is installed (``HSV_NUMBA=0`` disables them),
+else the numpy reference (:mod:`..physics.panel_aero`, :mod:`..physics.panel_kernels_surfaces`);
+the two agree to round-off.
 """
 from __future__ import annotations
 
@@ -34,6 +37,7 @@ import numpy as np
 from ..datasets import AeroDataset
 from ..physics import panel_aero as pa
 from ..physics import panel_kernels as pk
+from ..physics import panel_kernels_surfaces as ps
 from ..physics.atmosphere import M0, R_STAR
 from .base import FmuInputError, HsvSlave
 
@@ -57,12 +61,6 @@ def _nice(x: float) -> float:
         return float(x)
     e = int(np.floor(np.log10(x * (1 + 1e-6)))) - 1
     return float(f"{int(np.floor(x / 10.0 ** e * (1 + 1e-6)))}e{e}")
-
-
-def _as_slice(index: np.ndarray, n: int):
-    """``index`` as ``slice(None)`` where it lists all ``n`` items in order (an all-movable
-    surface that is the whole component): a view instead of a gathered copy and a scatter."""
-    return slice(None) if len(index) == n and np.array_equal(index, np.arange(n)) else index
 
 
 class AeroSurface(HsvSlave):
@@ -247,9 +245,7 @@ class AeroSurface(HsvSlave):
         points, axes = st.mirror_hinges if mirror else st.hinges  # right-hand hinges as built
         st.hinge_p = points @ np.swapaxes(roll_m, 1, 2)                 # (N, surfaces, 3)
         st.hinge_a = axes @ np.swapaxes(roll_m, 1, 2)
-        st.surface_panels = [_as_slice(np.flatnonzero(np.isin(st.tri, idx).all(axis=1)), n_t)
-                             for idx in st.surface_vertices]
-        st.surface_verts = [_as_slice(np.asarray(idx), n_v) for idx in st.surface_vertices]
+        st.sets = ps.surface_sets(st.surface_vertices, st.tri, n_v)
         # every copy's stations over the stacked panels: one sparse product for all copies
         st.indicator = pa.station_indicator([p + c * n_t for c in range(st.n_copies)
                                              for p in st.stations], st.n_copies * n_t)
@@ -260,7 +256,6 @@ class AeroSurface(HsvSlave):
         # mode shapes at the panel centroids, flattened: Q_c = phi_c[c] @ panel forces of copy c
         st.phi_c = ((st.modes[:, :, t[:, 0]] + st.modes[:, :, t[:, 1]] + st.modes[:, :, t[:, 2]])
                     / 3.0).reshape(st.n_copies, n_modes, 3 * n_t)
-        st.ones_t = np.ones(n_t)
         st.prepared_for = (rolls, mirror)
 
     def state_restored(self):
@@ -294,20 +289,12 @@ class AeroSurface(HsvSlave):
             vel = (st.modes_flat @ el(etadot[:, :n_el])[..., None]).reshape(st.x.shape)
         else:
             x, vel = st.x.copy(), np.zeros_like(st.x)
-        for k, idx in enumerate(st.surface_verts):  # the shapes turn with their surface
-            p0, ax = st.hinge_p[:, k], st.hinge_a[:, k]
-            x[:, idx] = pa.rodrigues(x[:, idx], p0, ax, delta[:, k])
-            vel[:, idx] = pa.rodrigues(vel[:, idx], np.zeros_like(p0), ax, delta[:, k])
-        if st.n_root:  # the root's rigid motion, exactly a rigid motion of the deflected surface
-            A, det, j = st.mount, st.mount_det, n_el
-            lever = x - st.root_p[:, None]
-            for v, q in ((x, eta), (vel, etadot)):
-                u, th = A @ q[:, j:j + 3, None], A @ q[:, j + 3:j + 6, None]
-                v += np.swapaxes(u, 1, 2) + pa.cross(det * np.swapaxes(th, 1, 2), lever)
-        vel += pa.cross(r[self.k_omega], x - ref)
-        for k, idx in enumerate(st.surface_verts):
-            vel[:, idx] += pa.cross((ddot[:, k, None] * st.hinge_a[:, k])[:, None],
-                                    x[:, idx] - st.hinge_p[:, k, None])
+        # the surfaces' deflections (the shapes turn with their surface), the root's rigid motion
+        # (exactly a rigid motion of the deflected surface), the rates of body and deflections
+        root = ps.RootMotion(st.mount, st.mount_det, st.root_p, eta[:, n_el:n_el + 6],
+                             etadot[:, n_el:n_el + 6]) if st.n_root else None
+        pk.surface_motion(x, vel, st.sets, st.hinge_p, st.hinge_a, delta, ddot, root,
+                          r[self.k_omega], ref)
         mach, p_inf, T_inf = float(r[self.k_mach]), float(r[self.k_p]), float(r[self.k_T])
         gamma = float(r[self.k_gamma])
         alpha, beta = float(r[self.k_alpha]), float(r[self.k_beta])
@@ -319,30 +306,23 @@ class AeroSurface(HsvSlave):
         r[self.o_F], r[self.o_M] = lo.force, lo.moment
         f = lo.panel_forces.reshape(n_cp, -1, 3)
         centroids = lo.geometry.centroids.reshape(f.shape)
-        if n_cp == 1:
-            force = lo.force[None]
-        else:  # each copy's resultant (ones @ f: a matrix product, not a strided reduction)
-            force = st.ones_t @ f
-            r[self.o_Fc] = force
-            r[self.o_Mc] = st.ones_t @ pa.cross(centroids - ref, f)
-        if n_el:  # on the shapes turned with their surfaces: turn the loads back instead
-            Fq = f.copy()
-            for k, panels in enumerate(st.surface_panels):
-                Fq[:, panels] = pa.rodrigues(Fq[:, panels], np.zeros((n_cp, 3)),
-                                             st.hinge_a[:, k], -delta[:, k])
-            r[self.o_Q[:, :n_el]] = (st.phi_c @ Fq.reshape(n_cp, -1, 1))[..., 0]
+        if n_cp > 1 or n_surf or st.n_root:  # per copy, about the root and the hinge lines
+            res = pk.resultants(f, centroids, st.sets, st.hinge_p, st.hinge_a, delta,
+                                st.root_p if st.n_root else None, ref)
+            force, turned_back = (lo.force[None] if n_cp == 1 else res.force), res.turned_back
+            r[self.o_H] = res.hinge.reshape(-1)
+        else:  # the body: no surface, no root, one copy
+            force, turned_back = lo.force[None], f
+        if n_cp > 1:
+            r[self.o_Fc] = res.force
+            r[self.o_Mc] = res.moment
+        if n_el:  # on the shapes turned with their surfaces: the loads turned back instead
+            r[self.o_Q[:, :n_el]] = (st.phi_c @ turned_back.reshape(n_cp, -1, 1))[..., 0]
         if st.n_root:  # the rigid motions' generalised forces: resultant about the root point
             A_T, det = np.swapaxes(st.mount, 1, 2), st.mount_det
-            m_root = st.ones_t @ pa.cross(centroids - st.root_p[:, None], f)
+            m_root = res.root_moment[..., None]
             r[self.o_Q[:, n_el:]] = np.concatenate(
-                ((A_T @ force[..., None])[..., 0], det * (A_T @ m_root[..., None])[..., 0]),
-                axis=1)
-        hinge = np.empty((n_cp, n_surf))
-        for k, panels in enumerate(st.surface_panels):
-            m = np.ones(f[0, panels].shape[0]) @ pa.cross(centroids[:, panels] - st.hinge_p[:, k, None],
-                                                f[:, panels])
-            hinge[:, k] = (m * st.hinge_a[:, k]).sum(axis=1)
-        r[self.o_H] = hinge.reshape(-1)
+                ((A_T @ force[..., None])[..., 0], det * (A_T @ m_root)[..., 0]), axis=1)
         # the coefficients' dynamic pressure from the density input, 0.5 rho V^2 (equal to
         # 0.5 gamma p M^2 when the inputs are a consistent perfect-gas state)
         qbar = 0.5 * float(r[self.k_rho]) * (mach * a_inf) ** 2

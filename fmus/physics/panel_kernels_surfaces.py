@@ -1,0 +1,129 @@
+"""The aero slave's work around the panel loads, numpy reference: the rigid motions that
+deflect control surfaces and move a sub-body's root, and the resultants of the panel forces
+per copy, about the root point and about each hinge line (issue 13).
+
+For a set of ``N`` identical copies (the four IC3X fins in one FMU) every array has the copy
+as its leading axis: vertices ``(N, V, 3)``, panel forces ``(N, T, 3)``, hinge points and axes
+``(N, S, 3)``, deflections ``(N, S)``. :mod:`.panel_kernels` runs the compiled twins of these
+(:mod:`.panel_kernels_numba`, one pass per copy with no temporaries) where numba is there, else
+these; the two agree to round-off (tests/physics/test_panel_kernels_surfaces.py).
+
+The elastic deformation itself, x = x0 + Phi eta, and the generalised forces Phi^T F stay
+matrix products (BLAS) on either path.
+"""
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from . import panel_aero as pa
+
+
+class SurfaceSets(NamedTuple):
+    """Which vertices and panels each control surface owns, in both forms: ``verts``/``panels``
+    per surface an index array, or ``slice(None)`` where the surface is the whole component (an
+    all-movable fin: a view instead of a gathered copy); ``*_idx``/``*_ptr`` the same
+    concatenated, surface k's entries at ``idx[ptr[k]:ptr[k + 1]]`` (what the kernel takes)."""
+
+    verts: list
+    panels: list
+    vert_idx: np.ndarray
+    vert_ptr: np.ndarray
+    panel_idx: np.ndarray
+    panel_ptr: np.ndarray
+
+
+def _as_slice(index: np.ndarray, n: int):
+    return slice(None) if len(index) == n and np.array_equal(index, np.arange(n)) else index
+
+
+def _flat(lists) -> tuple[np.ndarray, np.ndarray]:
+    ptr = np.zeros(len(lists) + 1, dtype=np.int64)
+    ptr[1:] = np.cumsum([len(a) for a in lists])
+    idx = np.concatenate([np.asarray(a, dtype=np.int64) for a in lists]) if lists else \
+        np.zeros(0, dtype=np.int64)
+    return idx, ptr
+
+
+def surface_sets(vertex_lists, triangles: np.ndarray, n_vertices: int) -> SurfaceSets:
+    """The :class:`SurfaceSets` of surfaces given by their vertex lists; a surface's panels are
+    the triangles whose three vertices it owns."""
+    vertex_lists = [np.asarray(v, dtype=np.int64) for v in vertex_lists]
+    panel_lists = [np.flatnonzero(np.isin(triangles, v).all(axis=1)) for v in vertex_lists]
+    return SurfaceSets([_as_slice(v, n_vertices) for v in vertex_lists],
+                       [_as_slice(p, len(triangles)) for p in panel_lists],
+                       *_flat(vertex_lists), *_flat(panel_lists))
+
+
+class RootMotion(NamedTuple):
+    """A sub-body's root motion (seed 2.117's constraint modes): ``mount`` (N, 3, 3) the copies'
+    mounting rotations, ``det`` its determinant (-1 mirrored: rotations are axial vectors),
+    ``point`` (N, 3) the root points, ``q``/``q_dot`` (N, 6) translation and rotation about the
+    root point in the dataset's axes, and their rates."""
+
+    mount: np.ndarray
+    det: float
+    point: np.ndarray
+    q: np.ndarray
+    q_dot: np.ndarray
+
+
+def surface_motion(x, vel, sets: SurfaceSets, hinge_p, hinge_a, delta, delta_dot,
+                   root: RootMotion | None, omega, ref) -> None:
+    """Move the deformed vertices ``x`` (N, V, 3) and their deformation rates ``vel``, in
+    place: each surface turned about its hinge line by its deflection (its deformation turns
+    with it), the root's rigid motion applied exactly to the deflected component (translation
+    plus rotation about the root point), then the velocity of the body rates about ``ref``
+    and of the deflection rates added."""
+    zero = np.zeros((len(x), 3))  # the rates turn about the axis through the origin
+    for k, idx in enumerate(sets.verts):
+        ax = hinge_a[:, k]
+        x[:, idx] = pa.rodrigues(x[:, idx], hinge_p[:, k], ax, delta[:, k])
+        vel[:, idx] = pa.rodrigues(vel[:, idx], zero, ax, delta[:, k])
+    if root is not None:
+        A, det = root.mount, root.det
+        lever = x - root.point[:, None]
+        for v, q in ((x, root.q), (vel, root.q_dot)):
+            u, th = A @ q[:, 0:3, None], A @ q[:, 3:6, None]
+            v += np.swapaxes(u, 1, 2) + pa.cross(det * np.swapaxes(th, 1, 2), lever)
+    vel += pa.cross(omega, x - ref)
+    for k, idx in enumerate(sets.verts):
+        vel[:, idx] += pa.cross((delta_dot[:, k, None] * hinge_a[:, k])[:, None],
+                                x[:, idx] - hinge_p[:, k, None])
+
+
+class Resultants(NamedTuple):
+    """Per copy: ``force`` and ``moment`` (about ``ref``) of its panel forces, ``root_moment``
+    about its root point (zeros without one), ``hinge`` (N, S) each surface's moment about its
+    hinge line, and ``turned_back`` (N, T, 3) the panel forces turned back by each surface's
+    deflection (the frame its mode shapes were built in; the forces themselves where no
+    surface)."""
+
+    force: np.ndarray
+    moment: np.ndarray
+    root_moment: np.ndarray
+    hinge: np.ndarray
+    turned_back: np.ndarray
+
+
+def resultants(f, centroids, sets: SurfaceSets, hinge_p, hinge_a, delta, root_point,
+               ref) -> Resultants:
+    """The :class:`Resultants` of the panel forces ``f`` (N, T, 3) acting at ``centroids``;
+    ``root_point`` (N, 3) or None. Sums are matrix products with a vector of ones (a strided
+    reduction costs 20 times more on these shapes)."""
+    n_cp, n_t = f.shape[:2]
+    ones = np.ones(n_t)
+    force = ones @ f
+    moment = ones @ pa.cross(centroids - ref, f)
+    root_moment = (np.zeros((n_cp, 3)) if root_point is None
+                   else ones @ pa.cross(centroids - root_point[:, None], f))
+    turned = f.copy() if sets.panels else f
+    hinge = np.empty((n_cp, len(sets.panels)))
+    for k, panels in enumerate(sets.panels):
+        turned[:, panels] = pa.rodrigues(turned[:, panels], np.zeros((n_cp, 3)), hinge_a[:, k],
+                                         -delta[:, k])
+        m = np.ones(f[0, panels].shape[0]) @ pa.cross(
+            centroids[:, panels] - hinge_p[:, k, None], f[:, panels])
+        hinge[:, k] = (m * hinge_a[:, k]).sum(axis=1)
+    return Resultants(force, moment, root_moment, hinge, turned)

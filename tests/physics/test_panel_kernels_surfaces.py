@@ -1,0 +1,115 @@
+"""The compiled work around the panel loads (control-surface and root motions, per-copy
+resultants, hinge moments: fmus/physics/panel_kernels_surfaces.py and its numba twins) against
+the numpy reference, on random sets of copies and on the aero FMUs through FMI.
+
+Both paths evaluate the same formulas (Rodrigues' matrix, cross products, sums), the kernel
+per vertex and panel instead of as array operations, so they agree to round-off: moved
+vertices and velocities to 1e-13 of their size, sums to 1e-12 of the sum of the magnitudes of
+what they add (a resultant can cancel, so its own size is no scale).
+"""
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+
+from hsv_cosim.builders.ic3x_flight import IC3X_CG
+from hsv_cosim.builders.systems import FIN_ROLL
+from hsv_cosim.fmus.physics import panel_aero as pa
+from hsv_cosim.fmus.physics import panel_kernels as pk
+from hsv_cosim.fmus.physics import panel_kernels_surfaces as ps
+from tests.fmi_host import Instance
+
+pytest.importorskip("numba")
+
+N_CP, N_V = 3, 60
+
+
+def _case(rng, with_root: bool):
+    """N_CP copies of a random 60-vertex component with two surfaces (one a part, one the
+    whole component, overlapping: applied in order), moving and deflected."""
+    x = rng.normal(size=(N_CP, N_V, 3))
+    tri = np.array([rng.choice(N_V, 3, replace=False) for _ in range(90)])
+    sets = ps.surface_sets([np.arange(0, N_V, 2), np.arange(N_V)], tri, N_V)
+    axes = rng.normal(size=(N_CP, 2, 3))
+    axes /= np.linalg.norm(axes, axis=-1, keepdims=True)
+    root = None
+    if with_root:
+        mount = np.array([pa.rotation_matrix(a, t) for a, t in zip(
+            rng.normal(size=(N_CP, 3)) / np.sqrt(3), rng.uniform(-3, 3, N_CP))])
+        root = ps.RootMotion(mount, -1.0, rng.normal(size=(N_CP, 3)),
+                             0.01 * rng.normal(size=(N_CP, 6)), rng.normal(size=(N_CP, 6)))
+    return dict(x=x, vel=rng.normal(size=x.shape), tri=tri, sets=sets,
+                hinge_p=rng.normal(size=(N_CP, 2, 3)), hinge_a=axes,
+                delta=rng.uniform(-0.3, 0.3, (N_CP, 2)), delta_dot=rng.normal(size=(N_CP, 2)),
+                root=root, omega=rng.normal(size=3), ref=rng.normal(size=3))
+
+
+@pytest.mark.parametrize("with_root", [False, True], ids=["surfaces", "surfaces-and-root"])
+def test_compiled_surface_motion_equals_numpy(with_root):
+    c = _case(np.random.default_rng(7), with_root)
+    out = {}
+    for compiled in (False, True):
+        x, vel = c["x"].copy(), c["vel"].copy()
+        pk.surface_motion(x, vel, c["sets"], c["hinge_p"], c["hinge_a"], c["delta"],
+                          c["delta_dot"], c["root"], c["omega"], c["ref"], compiled=compiled)
+        out[compiled] = x, vel
+    (xa, va), (xb, vb) = out[False], out[True]
+    assert np.abs(xa - c["x"]).max() > 0.1 and np.abs(va - c["vel"]).max() > 0.1  # moved
+    np.testing.assert_allclose(xb, xa, rtol=0, atol=1e-13 * np.abs(xa).max())
+    np.testing.assert_allclose(vb, va, rtol=0, atol=1e-13 * np.abs(va).max())
+
+
+@pytest.mark.parametrize("with_root", [False, True], ids=["surfaces", "surfaces-and-root"])
+def test_compiled_resultants_equal_numpy(with_root):
+    rng = np.random.default_rng(11)
+    c = _case(rng, with_root)
+    n_t = len(c["tri"])
+    f, centroids = rng.normal(size=(N_CP, n_t, 3)), rng.normal(size=(N_CP, n_t, 3))
+    point = c["root"].point if with_root else None
+    args = (f, centroids, c["sets"], c["hinge_p"], c["hinge_a"], c["delta"], point, c["ref"])
+    a, b = (pk.resultants(*args, compiled=flag) for flag in (False, True))
+    scale = np.abs(f).sum(axis=1).max()
+    arm = 2 * np.abs(centroids).max() + np.abs(c["hinge_p"]).max() + np.abs(c["ref"]).max()
+    np.testing.assert_allclose(b.force, a.force, rtol=0, atol=1e-12 * scale)
+    for q in ("moment", "root_moment", "hinge"):
+        np.testing.assert_allclose(getattr(b, q), getattr(a, q), rtol=0,
+                                   atol=1e-12 * scale * arm, err_msg=q)
+    np.testing.assert_allclose(b.turned_back, a.turned_back, rtol=0, atol=1e-13 * scale)
+    assert not with_root or np.abs(a.root_moment).max() > 1.0
+    assert np.abs(a.turned_back - f).max() > 0.01  # the surfaces' panels were turned back
+
+
+FLIGHT = {"Mach": 6.0, "p_inf": 3168.0, "T_inf": 218.9, "rho_inf": 0.0504, "alpha": 0.05,
+          "beta": 0.01, "omega_b[1]": 0.2, "omega_b[2]": 0.05, "omega_b[3]": -0.03}
+
+
+@pytest.mark.parametrize("name", ["AeroIc3xFinSet", "AeroIc3xFin", "AeroIc3xBody"])
+def test_aero_fmu_outputs_alike_compiled_and_numpy(built, name, monkeypatch):
+    """Every output of the FMU, moved and deflected, with HSV_NUMBA unset and HSV_NUMBA=0
+    (the FMU runs in this process: the variable is read at each evaluation): equal to 1e-12
+    of the largest output of its kind (a generalised force on a shape the loads hardly excite
+    is a difference of large terms)."""
+    rng = np.random.default_rng(5)
+    with Instance(built[name], "aero") as inst:
+        par = {**{f"x_ref[{i + 1}]": IC3X_CG[i] for i in range(3)}, "method": 1}
+        if name == "AeroIc3xFinSet":
+            par.update({f"mount_roll[{k + 1}]": r for k, r in enumerate(FIN_ROLL.values())})
+        inst.initialize(par)
+        motion = [n for n in inst.vars if n.startswith(("eta", "delta"))]
+        values = 1e-3 * rng.uniform(-1, 1, len(motion))
+        inst.set({**FLIGHT, **dict(zip(motion, values))})
+        outs = inst.outputs()
+        got = {}
+        for flag in ("1", "0"):
+            monkeypatch.setenv("HSV_NUMBA", flag)
+            inst.set({"alpha": 0.05 + 1e-9 * int(flag)})  # new inputs: evaluated again
+            inst.set({"alpha": 0.05})
+            got[flag] = inst.get(outs)
+    assert os.environ["HSV_NUMBA"] == "0"
+    kinds = np.array([n.split("[")[0].rstrip("0123456789") for n in outs])
+    for kind in set(kinds):
+        a, b = got["0"][kinds == kind], got["1"][kinds == kind]
+        np.testing.assert_allclose(b, a, rtol=0, atol=1e-12 * np.abs(a).max() + 1e-300,
+                                   err_msg=f"{name} {kind}")
