@@ -54,6 +54,11 @@ def _expectations(sc, csv: Path, summary: dict) -> list:
 # ---------------------------------------------------------------------------------------------
 # the picture
 # ---------------------------------------------------------------------------------------------
+def _marker(values) -> str | None:
+    """A dot for a series of one sample (a run that stopped at once), which a line would hide."""
+    return "o" if len(values) == 1 else None
+
+
 def _draw(ax, panel: Panel, t_range: tuple[float, float]) -> None:
     from matplotlib.ticker import ScalarFormatter
     if panel.draw is not None:
@@ -63,11 +68,12 @@ def _draw(ax, panel: Panel, t_range: tuple[float, float]) -> None:
         for values, style in ((band.high, "-"), (band.low, "--")):
             if values is not None:
                 (line,) = ax.plot(band.time, values, style, lw=1.2, color=color,
-                                  label=band.label if color is None else None)
+                                  label=band.label if color is None else None,
+                                  marker=_marker(values))
                 color = line.get_color()
     for c in panel.curves:
         ax.plot(c.time, c.values, "--" if c.dashed else "-", lw=1.2, label=c.label,
-                drawstyle="steps-post" if c.hold else "default")
+                drawstyle="steps-post" if c.hold else "default", marker=_marker(c.values))
     if panel.title:
         ax.set_title(panel.title, loc="left", fontsize=9)
     if panel.unit:
