@@ -9,10 +9,10 @@ master in one benchmark run, so both see the same machine and load.
    over the window with the window-start values), with rollback (our default: every FMU's
    state saved at each window so a rejected window can be halved) and without it (what
    libcosim does). Each timed 3 times, interleaved, best kept. Per window per FMU.
-2. The IC3X aeroelastic system (11 instances, 441 connections, the doublet's FMUs) exported
-   as .ssp (what ``hsv export-ssp`` writes), libcosim in a child process (an abort must not
-   end the benchmark) against our explicit Jacobi run of ``--steps`` windows: the explicit
-   variant of the doublet's system, physics-bound.
+2. The IC3X aeroelastic system of the doublet (8 instances, the fins' aero in one fin-set
+   FMU) exported as .ssp (what ``hsv export-ssp`` writes), libcosim in a child process (an
+   abort must not end the benchmark) against our explicit Jacobi run of ``--steps`` windows:
+   the explicit variant of the doublet's system, physics-bound.
 
 Only the stepping is timed (loading, instantiation and initialization are not), by the wall
 clock or, with ``--clock cpu``, by the process's CPU time (every thread's: libcosim steps its
@@ -39,7 +39,7 @@ from hsv_cosim.master.run import Experiment, Simulation  # noqa: E402
 from tests.benchmarks import bench_master  # noqa: E402
 from tests.fmu_factory import build_test_fmu  # noqa: E402
 
-VEHICLE = REPO / "models_xml" / "ic3x_aeroelastic.ssd"
+VEHICLE = REPO / "models_xml" / "ic3x_aeroelastic_finset.ssd"
 
 CLOCKS = {"wall": time.perf_counter, "cpu": time.process_time}
 

@@ -285,8 +285,9 @@ def test_batched_transfers_and_skipped_copies_give_bit_identical_histories(
 
 
 def test_a_doublet_stretch_is_bit_identical_with_one_fmi_call_per_variable(built, tmp_path):
-    """The README's aeroelastic doublet (11 FMUs, 441 connections, the interface loop inside
-    the aeroelastic loop, IQN-ILS, the linear predictor) over its first windows: the default
+    """The README's aeroelastic doublet (8 FMUs, the fins' aero in one fin-set FMU, the
+    interface loop inside the aeroelastic loop, IQN-ILS, the linear predictor) over its first
+    windows: the default
     run (batched transfers, rollback) and the run with one FMI call per variable and no
     rollback write the same time history, bit for bit."""
     from hsv_cosim.master.scenario import build, load_scenario
