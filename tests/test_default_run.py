@@ -32,9 +32,10 @@ from hsv_cosim.master.scenario import load_scenario
 
 STOP = 0.2  # s of the default scenario
 #: |alpha - alpha_cmd|: the start's feed-forward is the rigid 20k-panel vehicle's pitch balance
-#: (the fragment's delta_trim), not the flexible coarse-mesh vehicle's, so alpha leaves the
-#: schedule until the autopilot's integral takes the mismatch up: 5.2e-3 rad at 0.2 s, at most
-#: 6.2e-3 rad (0.35 s) in a 1 s run, 1.8e-3 rad at 1 s
+#: (the fragment's delta_trim), not the flexible coarse-mesh vehicle's, and the fragment's gains
+#: are placed for the phase's mean dynamic pressure, several times the start's: alpha leaves the
+#: schedule until the autopilot's integral takes the mismatch up (5.4e-3 rad at 0.2 s; in the
+#: scenario's 1 s at most 1.8e-2 rad at 0.6 s, 6e-3 rad at 1 s)
 ALPHA_TOL = 7e-3  # rad (0.4 deg)
 #: energy rate against the FMUs' force power, relative to its peak: the fins' loads reach the
 #: body through their structures (with the fins' inertia), the derivative is a central
