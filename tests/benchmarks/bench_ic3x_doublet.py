@@ -139,7 +139,8 @@ def run(stop: float, shift: bool, fmu_dirs, csv: Path, interval: float | None,
 def report(stop, wall, summary, stats, ref, empty):
     windows = summary["windows_run"]
     print(f"\nIC3X aeroelastic doublet, {stop:g} s simulated, {windows} windows")
-    print(f"machine reference (shock-expansion, 21,315 panels): {ref * 1e3:.3f} ms")
+    print(f"machine reference (shock-expansion, 21,315 panels, mean of before and after): "
+          f"{ref * 1e3:.3f} ms")
     print(f"wall: {wall:.1f} s, {wall / stop:.1f} wall s per simulated s "
           f"({wall / stop / ref:,.0f} reference evaluations per simulated s)")
     print("iterations per window: " + ", ".join(
@@ -206,11 +207,15 @@ def main(argv=None):
                     help="the body aero on the coarse mesh (AeroIc3xBodyCoarse)")
     args = ap.parse_args(argv)
     dirs = [Path(d) for d in args.fmu_dir] + [REPO / "build" / "fmus"]
-    ref = machine_reference()
+    ref_before = machine_reference()
     wall, summary, stats, empty = run(args.stop, args.shift, dirs, args.csv, args.interval,
                                       False if args.no_predictor else None, args.scenario,
                                       args.profile, args.single_fins, args.coarse_body)
-    report(args.stop, wall, summary, stats, ref, empty)
+    # the reference before and after the run, their mean: the load of a shared machine drifts
+    ref_after = machine_reference()
+    print(f"machine reference before the run {ref_before * 1e3:.3f} ms, after "
+          f"{ref_after * 1e3:.3f} ms")
+    report(args.stop, wall, summary, stats, 0.5 * (ref_before + ref_after), empty)
     if args.compare:
         compare(args.csv, args.compare)
 
