@@ -30,9 +30,9 @@ from hsv_cosim.master.linearize import spec_of
 from hsv_cosim.master.scenario import load_scenario
 from hsv_cosim.master.shipped import scenario_path
 
-COLD = (5.4, 6.2)       # brackets the cold boundary (the scenario's sweep: stable at 5.12,
-                        # growing 10 1/s at 6.17)
-HEATED = (3.0, 6.2)     # where the heated boundaries lie
+COLD = (5.1, 5.25)      # brackets the cold boundary (measured: the coalescing mode at
+                        # 10.7 Hz damped, -0.84 1/s, at 5.1; growing, +2.74 1/s, at 5.25)
+HEATED = (3.0, 5.25)    # where the heated boundaries lie (below the cold one)
 
 
 @pytest.fixture(scope="module")
