@@ -253,3 +253,49 @@ def test_the_ic3x_rigid_glide_starts_in_trim(built):
     assert cost < spec.tolerance, (got, "regenerate: hsv trim "
                                    "models_xml/scenarios/ic3x_rigid_glide.toml")
     assert set(got) == {"body.a_b[3]", "body.omegadot_b[2]"}
+
+
+def test_a_steady_pull_up_of_the_rigid_glide(built, tmp_path):
+    """The shipped glide trimmed for a steady pull-up through the desired-rate vector (seed
+    4.3): pitch rate q = 0.005 rad/s from the start and the normal acceleration a_z = -V q that
+    turns the flight path at q. Run from that trim, the vehicle pulls up steadily: the angle of
+    attack and pitch rate hold, the flight path turns at the pitch rate, and the aero lift is
+    the load factor n = 1 + V q / g of a pull-up (independent of the trim's residuals: the run's
+    flight-path angle and the aero FMU's force)."""
+    from hsv_cosim.master import ssp
+    q = 0.005
+    glide = scenarios_dir() / "ic3x_rigid_glide.toml"
+    ssd = (glide.parent / "../ic3x_rigid_glide.ssd").resolve()
+    body = ssp.read_system(ssd).components["body"].parameters
+    V, m = math.hypot(body["v_b0[1]"], body["v_b0[3]"]), body["mass"]
+    text = glide.read_text(encoding="utf-8")
+    text = text[:text.index("# What the run must show")]  # the glide's own expectations
+    text = (text.replace('system = "../ic3x_rigid_glide.ssd"', f'system = "{ssd}"')
+            .replace('"trim/ic3x_rigid_glide.trim.toml"', '"trim/pull_up.trim.toml"')
+            .replace("stop = 3.0", "stop = 0.1")
+            .replace('variable = "body.a_b[3]"\n', f'variable = "body.a_b[3]"\ndesired = '
+                                                   f'{-V * q!r}\n'))
+    path = tmp_path / "pull_up.toml"
+    path.write_text(text + f'\n[initial]\n"body.omega_b0[2]" = {q!r}\n', encoding="utf-8")
+    fmu_dir = str(Path(built["SixDofBody"]).parent)
+    assert main(["trim", str(path), "--quiet", "--fmu-dir", fmu_dir]) == 0
+    alpha0 = read_fragment(tmp_path / "trim" / "pull_up.trim.toml")["trim"]["variables"]["alpha"]
+    res = read_csv(run_scenario(path, progress=False, fmu_dirs=[fmu_dir])["results"])
+    t, alpha = res["time"], res["body.alpha"]
+    # steady for a while: no thrust undoes the drag, so qbar falls, the path turns a little
+    # slower than the pitch, alpha grows and the stable pitching moment slows the pitch; the
+    # drift grows as t^2: over 0.1 s alpha holds to 1e-3 rad and the pitch rate to 1.5 %
+    # (measured 1.1 %)
+    assert np.abs(alpha - alpha0).max() < 1e-3
+    np.testing.assert_allclose(res["body.omega_b[2]"], q, rtol=0.015)
+    # the flight path turns at the pitch rate (to 3 %: q is inertial, the flight-path angle is
+    # to the local horizontal of the round Earth, which turns at V / (R + h) = 2.8e-4 rad/s;
+    # and the drift above)
+    gamma_rate = np.polyfit(t, res["body.gamma"], 1)[0]
+    assert gamma_rate == pytest.approx(q, rel=0.03)
+    # load factor: the lift, normal to the velocity, over the weight at g0, n = 1 + V q / g0 =
+    # 1.91, to 3 % (measured 1.9 % low): gravity at 22.9 km is 0.7 % below g0, the trim holds
+    # a_z along body z, cos(alpha) = 0.3 % off the normal, and the drag's component normal to
+    # the velocity (F_x sin(alpha), 1.2 % of the lift) is not lift
+    lift = -res["aero.F[3]"][0] * math.cos(alpha0) + res["aero.F[1]"][0] * math.sin(alpha0)
+    assert lift / (m * G0) == pytest.approx(1 + V * q / G0, rel=0.03)

@@ -226,3 +226,19 @@ def test_bad_step_evaluation_settings_are_refused_naming_the_key(change, message
             "residuals": [{"variable": "body.a_b[3]"}]}
     with pytest.raises(TrimSpecError, match=r"^s\.toml: .*" + message):
         trim_spec_from_toml({**good, **change}, "s.toml")
+
+
+def test_the_aeroelastic_doublet_starts_in_trim(built):
+    """The committed fragment of the shipped flexible IC3X, through freshly built FMUs: one step
+    evaluation (its first window, the fin and body structures relaxed to their static deflection
+    under the fragment's loads) gives residual accelerations below the trim tolerance, and modal
+    accelerations at round-off (a fragment left stale by a change of the system, its plan or its
+    FMUs fails)."""
+    from hsv_cosim.master.shipped import scenarios_dir
+    path = scenarios_dir() / "ic3x_aeroelastic_doublet.toml"
+    got, cost, spec = start_residuals(path, [Path(built["SixDofBody"]).parent])
+    assert cost < spec.tolerance, (got, "regenerate: hsv trim "
+                                   "models_xml/scenarios/ic3x_aeroelastic_doublet.toml")
+    rates = [r.variable for r in spec.residuals if r.rate]
+    assert rates and all(abs(got[v]) < 1e-6 for v in rates)
+    assert {"body.a_b[1]", "body.a_b[3]", "body.omegadot_b[2]"} <= set(got)
