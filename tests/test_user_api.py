@@ -22,5 +22,5 @@ def test_a_shipped_scenario_through_the_pytest_fixture(hsv_run, built):
     # the scenario's own expectations were evaluated on the shortened run and hold there too,
     # except its final Mach number, which belongs to the full 3 s
     failed = {o.expectation.name for o in res.expectations if o.status == "FAIL"}
-    assert failed == {"final body.Mach = 5.97 ± 0.01"}, failed
+    assert failed == {"final body.Mach = 5.966 ± 0.01"}, failed
     assert not res.passed
