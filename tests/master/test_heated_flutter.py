@@ -8,7 +8,8 @@ cruiser_elevon_heating.toml (aero edge conditions, heating, thermal ROM).
   on the critical root's eigenvector on both sides of it (seed Figures 6.10-6.11): the fitted
   damping ratios have the eigenvalues' signs and agree with them within 5 % + 5e-4 (the panel
   flutter test's tolerance: the fit's own error on a 0.5 s trace of a root this close to the
-  axis).
+  axis). Measured: boundary Mach 5.125; at 5.1 fitted +0.01283 against the eigenvalue's
+  +0.01256, at 5.25 -0.04159 against -0.04173.
 * Heated: the flutter Mach number at 150 s in flow below the cold one and below the one at
   50 s (the margin shrinks after the initial transient), each surface heated at its own Mach
   number from 293.15 K.
