@@ -55,13 +55,15 @@ def default_run(built, tmp_path_factory):
     return summary, lines, read_csv(summary["results"])
 
 
-def test_the_run_keeps_fmus_already_built_and_writes_results_and_figures(default_run):
+def test_the_run_provides_its_fmus_and_writes_results_and_figures(default_run):
+    """One final line per FMU of the system: kept (the session's FMUs are current, unless the
+    code changed since they were built) or built again."""
     summary, lines, data = default_run
     names = fmu_names(default_scenario())
     assert len(names) == 11
-    progress = [ln for ln in lines if ln.startswith("[")]
-    assert len(progress) == len(names)
-    assert all("up to date" in ln for ln in progress), progress
+    final = [ln for ln in lines if ln.startswith("[") and not ln.endswith("building ...")]
+    assert [ln.split("] ")[1].split(":")[0] for ln in final] == names
+    assert all("up to date" in ln or "built in" in ln for ln in final), final
     assert summary["stop_reached"] and data["time"][-1] == pytest.approx(STOP)
     assert Path(summary["results"]).with_suffix(".log.jsonl").is_file()
     assert summary["figures"] and all(Path(f).is_file() for f in summary["figures"])
