@@ -3,7 +3,8 @@
 (a) the import rules between the packages, read from every module's imports (ast, function-level
     imports included): ``fmus`` imports nothing of ``builders`` or ``master`` and names no
     ``hsv_cosim`` module absolutely (it is bundled into FMUs under another name); ``master``
-    imports nothing of ``builders``; ``builders`` imports of the master only ``master.ssp``; no
+    imports nothing of ``builders``; ``builders`` imports of the master only its file formats, ``master.ssp`` and
+    ``master.trim_fragment`` (the start fragments a scenario names; the trajectory writes one); no
     product module imports ``tests`` or the old top-level names;
 (b) pyproject's explicit ``packages`` list names every source folder, and each is a package;
 (c) the wheel holds only ``hsv_cosim/...`` and its dist-info: every source file, the shipped
@@ -32,6 +33,8 @@ REPO = Path(__file__).resolve().parent.parent
 #: repository folder -> the package pip installs it as
 FOLDERS = {"fmus": "hsv_cosim.fmus", "builders": "hsv_cosim.builders",
            "master": "hsv_cosim.master", "models_xml": "hsv_cosim.models_xml"}
+#: the master modules the builders may import: file formats they write, importing only the stdlib
+MASTER_FORMATS = ("hsv_cosim.master.ssp", "hsv_cosim.master.trim_fragment")
 OLD_NAMES = ("fmus", "builders", "master", "models_xml", "tests")
 
 
@@ -99,9 +102,9 @@ def _violations() -> list[str]:
                 found.append(f"{where}:{line}: master imports {name} (the builders reach the "
                              "command line through the hsv_cosim.commands entry points)")
             if top == "builders" and _within(name, "hsv_cosim.master") \
-                    and not _within(name, "hsv_cosim.master.ssp"):
+                    and not any(_within(name, f) for f in MASTER_FORMATS):
                 found.append(f"{where}:{line}: builders import {name} (of the master, only "
-                             "hsv_cosim.master.ssp)")
+                             f"its file formats {', '.join(MASTER_FORMATS)})")
     return found
 
 
