@@ -34,8 +34,8 @@ FIN_ROLL = {f: a - ic3x.FIN_ANGLES["x"]["fin1"] for f, a in ic3x.FIN_ANGLES["x"]
 
 
 def _level_flight(alpha_deg: float) -> dict:
-    """The 6-DOF body's parameters: reserve fuel (the terminal phase's mass), round
-    non-rotating Earth, level flight at the cruise Mach number and altitude, pitched up by
+    """The 6-DOF body's parameters: reserve fuel (the terminal phase's mass), the WGS-84
+    rotating Earth with J2 (the body's default ``earth_model`` 2), level flight at the cruise Mach number and altitude, pitched up by
     ``alpha_deg``."""
     V = CRUISE["mach"] * us1976(CRUISE["alt0"]).a
     a = math.radians(alpha_deg)
