@@ -28,7 +28,8 @@ Chain (every value chosen in :data:`CHOICES`):
 
 The heating law (:mod:`hsv_cosim.fmus.physics.heating_stagnation`) has no dissociation and
 refuses stagnation temperatures above 6000 K: at 10 km that is Mach 11.3, above the top of the
-training range (Mach 10); the seed's cold flutter Mach number (16.1) lies beyond any heating model here.
+training range (Mach 10); the seed's cold flutter Mach number (16.1) lies beyond any heating
+model here.
 """
 from __future__ import annotations
 
