@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevonHeated" guid="{149e1353-7e21-04f6-515a-8226a44d32da}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="The AFRL cruiser's control surface alone, clamped on its pivot, in its 15 fixed-interface modes (free-body form, undamped) with its thermoelastic stiffness on the ThermalCruiserElevon coordinates c (Klock 2017, sections 2.8, 6.1.3; builders/heated_elevon.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevonHeated" guid="{a8714bf9-4c66-158f-7a05-55afd31daece}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="The AFRL cruiser's control surface alone, clamped on its pivot, in its 15 fixed-interface modes (free-body form, undamped) with its thermoelastic stiffness on the ThermalCruiserElevon coordinates c (Klock 2017, sections 2.8, 6.1.3; builders/heated_elevon.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructCruiserElevonHeated" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -21,7 +21,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" dataRecipe="d97f99152de152d108e607f4d6b40d7f1b1c6cae5ab509580b7353d8fcc81a79"/>
+      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" dataRecipe="9ff0ecacaaee4f0a407e5fd4be5b6b67132821fd8b677e4906defcd5ed0a2323"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
