@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserRudder" guid="{4347ef78-f99a-ba99-809b-924afb89c695}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+bd1643f895d6" description="Aerodynamic loads of the left cruiser rudder (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserRudder" guid="{d25702a3-d47f-1861-b1c5-9df370fb3899}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+99004472d9fd" description="Aerodynamic loads of the left cruiser rudder (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroCruiserRudder" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+bd1643f895d6" codeHash="bd1643f895d685cab4283c09fd7963f8b3f7837bf112f464c92b5fc9429367e3" bundle="hsvlib_bd1643f895d6" pythonfmu="0.7.0" dataRecipe="716d512ba1c2d522625e9159ab3e3b017cc80a04008b4d8f2966c4ea8f534e0c"/>
+      <Build id="0.1.0+99004472d9fd" codeHash="99004472d9fd26b3e2b7ae0ab83bb52d20ceaf966c9e483f75a2a8d69c4b0253" bundle="hsvlib_99004472d9fd" pythonfmu="0.7.0" dataRecipe="f909749eeea7279cf31832fc9223fcbf88ad4b000ae90b2446c1e3e2e41806a7"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

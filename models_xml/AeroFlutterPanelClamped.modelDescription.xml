@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanelClamped" guid="{6a18ecda-93ab-6b73-a035-0829ab018500}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+bd1643f895d6" description="Piston-theory loads on the 2-D flutter panel, clamped at both ends (the clamped-clamped beam's modes; builders/panel_datasets.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanelClamped" guid="{4b64c4e6-2e18-f5b3-f827-661d172bdc47}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+99004472d9fd" description="Piston-theory loads on the 2-D flutter panel, clamped at both ends (the clamped-clamped beam's modes; builders/panel_datasets.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroFlutterPanelClamped" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -46,7 +46,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+bd1643f895d6" codeHash="bd1643f895d685cab4283c09fd7963f8b3f7837bf112f464c92b5fc9429367e3" bundle="hsvlib_bd1643f895d6" pythonfmu="0.7.0" dataRecipe="f20bf292dbafc1485ab4bcd5708cfa1797c04fd7c7588738c1ec402cfa82d227"/>
+      <Build id="0.1.0+99004472d9fd" codeHash="99004472d9fd26b3e2b7ae0ab83bb52d20ceaf966c9e483f75a2a8d69c4b0253" bundle="hsvlib_99004472d9fd" pythonfmu="0.7.0" dataRecipe="840a01fb23ed8c48d298108fd8c6ee140a2f190459938219bc7085208d9cf216"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

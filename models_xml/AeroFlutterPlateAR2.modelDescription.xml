@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPlateAR2" guid="{30a1f268-382e-f530-1e45-081ab08b7ff6}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+bd1643f895d6" description="Piston-theory loads on the rectangular flutter plate, a/b = 2 (a along the flow), simply supported on all edges (builders/panel_datasets.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPlateAR2" guid="{b4ab546c-4bdc-b9e5-c1a5-8bb9f92ad0b4}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+99004472d9fd" description="Piston-theory loads on the rectangular flutter plate, a/b = 2 (a along the flow), simply supported on all edges (builders/panel_datasets.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroFlutterPlateAR2" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -46,7 +46,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+bd1643f895d6" codeHash="bd1643f895d685cab4283c09fd7963f8b3f7837bf112f464c92b5fc9429367e3" bundle="hsvlib_bd1643f895d6" pythonfmu="0.7.0" dataRecipe="cad855f1ae6e079511f754a749c8be3b562cf3f879a43ff370b556c869bec785"/>
+      <Build id="0.1.0+99004472d9fd" codeHash="99004472d9fd26b3e2b7ae0ab83bb52d20ceaf966c9e483f75a2a8d69c4b0253" bundle="hsvlib_99004472d9fd" pythonfmu="0.7.0" dataRecipe="4df9c886334ee0e05fd4693f631eeface158fbef3a73d35ef9a3b259fa582e74"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

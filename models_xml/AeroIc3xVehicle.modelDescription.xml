@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xVehicle" guid="{19b84277-8daf-0f30-2727-0881da849d41}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+bd1643f895d6" description="Aerodynamic loads of the the whole IC3X, rigid, for monolithic runs: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xVehicle" guid="{1005bf5c-fa1f-a81d-ed01-a0a8faa8de48}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+99004472d9fd" description="Aerodynamic loads of the the whole IC3X, rigid, for monolithic runs: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroIc3xVehicle" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+bd1643f895d6" codeHash="bd1643f895d685cab4283c09fd7963f8b3f7837bf112f464c92b5fc9429367e3" bundle="hsvlib_bd1643f895d6" pythonfmu="0.7.0" dataRecipe="b7116346749c81c1f2d1d74cf88b41b2f1430cded9aa5199f29edec9eee110b4"/>
+      <Build id="0.1.0+99004472d9fd" codeHash="99004472d9fd26b3e2b7ae0ab83bb52d20ceaf966c9e483f75a2a8d69c4b0253" bundle="hsvlib_99004472d9fd" pythonfmu="0.7.0" dataRecipe="47c27c979d45a98b0e6501f7461f7112dee79b45ad4b283f8e35c65785fcf629"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserElevon" guid="{6101a1b9-745d-3bc2-bc5d-172f9c985469}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+dfa10588b50e" description="Aerodynamic heating at the heating stations of the left cruiser elevon (the right one by mirror_y): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserElevon" guid="{24b921fb-e192-3389-b808-1151cc55d56c}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+dfa10588b50e" description="Aerodynamic heating at the heating stations of the left cruiser elevon (the right one by mirror_y): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatCruiserElevon" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+dfa10588b50e" codeHash="dfa10588b50efd5299b0d6c174b4de5db76982417c8281aef8092ec4b055b3a9" bundle="hsvlib_dfa10588b50e" pythonfmu="0.7.0" dataRecipe="2f45eb8234772d871c5dd966454f346b50787e740c338eeb6ca0034334cfd532"/>
+      <Build id="0.1.0+dfa10588b50e" codeHash="dfa10588b50efd5299b0d6c174b4de5db76982417c8281aef8092ec4b055b3a9" bundle="hsvlib_dfa10588b50e" pythonfmu="0.7.0" dataRecipe="3fa5a761f95519399d15488eac0babf2def97446b47b5bc96e03459cf6d22a83"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

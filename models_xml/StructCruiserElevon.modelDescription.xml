@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevon" guid="{08935fac-f651-b618-5bd1-b23d126cb061}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="AFRL cruiser left elevon structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.1.2): three-level integration of its fixed-interface modes and static inertia shapes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevon" guid="{9f6ceab0-8ea2-3ae3-e533-717cdbec7abc}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="AFRL cruiser left elevon structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.1.2): three-level integration of its fixed-interface modes and static inertia shapes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructCruiserElevon" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -39,7 +39,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" inputTiming="end" dataRecipe="3ed8fe2b4dd8b24e48606f3a342f6b5c62223bcf644c8aa1b6bdd9e3512e1950"/>
+      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" inputTiming="end" dataRecipe="64ad58151b27fbd768e4a679bd5208e2ecf7e1f4bab2f6025e334a13ac84ed7a"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

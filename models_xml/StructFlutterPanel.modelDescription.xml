@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPanel" guid="{894072e2-fb20-ba38-5377-83862d86f43f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="The 2-D flutter panel's in-vacuo modes (free-body form, no damping).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPanel" guid="{1f034bac-0a78-9cac-f7da-8cc215e26187}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="The 2-D flutter panel's in-vacuo modes (free-body form, no damping).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructFlutterPanel" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -17,7 +17,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" dataRecipe="e710cd9feaf6a76b54a700fe7f0393ccfadd4f10cdfd617c18e74f6a478209b3"/>
+      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" dataRecipe="00aa2f23f46c912aef2baa19f327722949408fe432506d8b5850a42f57806f9a"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

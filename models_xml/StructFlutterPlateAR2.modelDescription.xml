@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPlateAR2" guid="{82a27229-d9b4-b4cc-bf0f-1fbe3a161bd3}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="The simply supported a/b = 2 flutter plate's in-vacuo modes of its first spanwise family (free-body form, no damping).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPlateAR2" guid="{c51f5c8e-0897-bb36-9918-c10473873281}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="The simply supported a/b = 2 flutter plate's in-vacuo modes of its first spanwise family (free-body form, no damping).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructFlutterPlateAR2" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -17,7 +17,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" dataRecipe="fb28ce6aa4d57e20011fdebec07bdf7220fbc8a0f341c53ade77aebd4b93bb3d"/>
+      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" dataRecipe="8db592535bab2a2837a6422fabba9ddd33c878bc7b39d64c56e0fc0b05f23b63"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

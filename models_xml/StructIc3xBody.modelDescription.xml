@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{fbe0175b-f3ab-4c9b-d3c0-b25acef6898e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{55ddfcad-f49d-d6c4-7a68-253759305287}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" inputTiming="end" dataRecipe="1b9716387336987c488f538a77def5c14c6ce20f156a70997e05f445cd445b6f"/>
+      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" inputTiming="end" dataRecipe="2186a4f47f1f1d3d8eca1f68a8f990fde8341ab329fa192f23dc75ebefe69971"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{eb0c6022-d78a-954b-2ae9-98207384e35a}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{722c4498-9b9a-89f0-eeff-d2d8afad600f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+0d1fd6042ec8" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" inputTiming="end" dataRecipe="df3cf6da5f0d33a4a513d6633aa527a167c10fa42f878ffc9beb0221853fb6d2"/>
+      <Build id="0.1.0+0d1fd6042ec8" codeHash="0d1fd6042ec89f31c741515e2b4bf91f5a3235180c2f2e61b12fc60a740bf218" bundle="hsvlib_0d1fd6042ec8" pythonfmu="0.7.0" inputTiming="end" dataRecipe="8da8cb27259c3722ee343d6f1badbd6ce7796f10d317278c13b55f046dd62f85"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
