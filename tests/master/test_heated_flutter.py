@@ -61,7 +61,7 @@ def test_cold_boundary_agrees_with_time_simulation(scenario):
     assert below.fit.damping > 0 > above.fit.damping
 
 
-def test_heated_margin_shrinks_monotonically(scenario):
+def test_heated_boundary_after_150_s_in_flow_lies_below_the_cold_one(scenario):
     hspec = dataclasses.replace(HeatedSpec.of(scenario, [0.0, 50.0, 150.0]), range=HEATED)
     points = analyse(scenario, spec_of(scenario), _fspec(*COLD), hspec, verify=False)
     mach = np.array([p.mach for p in points])
