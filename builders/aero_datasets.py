@@ -16,8 +16,9 @@ the cruiser rudder carry the Ritz basis of their displacement-driven sub-body (f
 modes and static load shapes, :mod:`builders.component_bases`, seed 2.7.2-2.7.3 and 5.1.2) on
 their vertices; a right-hand surface (``mirror_y``) gets the mirror image of the left-hand shapes,
 which is a basis of the right-hand surface (:mod:`builders.structures.aero_modes`). The
-whole-vehicle datasets are rigid (for monolithic runs with rigid surfaces, as the seed's 6.1
-comparison).
+whole-vehicle datasets ``ic3x_vehicle`` and ``cruiser_vehicle`` are rigid; ``cruiser_vehicle_flexible``
+is the seed's monolithic cruiser (6.1.1): the whole mesh in the fuselage's three modes
+(:mod:`builders.cruiser_fuselage`), the surfaces rigid.
 """
 from __future__ import annotations
 
@@ -185,10 +186,11 @@ def _sub_body_modes(basis: str, surface: str, root: str = "band"):
     return modes
 
 
-def _cruiser_body_modes(mesh: PanelMesh, n: int = 6):
-    from .structures.aero_modes import body_modes_on_mesh
-    ms = body_modes_on_mesh(mesh, n, vehicle="cruiser")
-    return ms.shapes, ms.freq_hz
+def _cruiser_fuselage_modes(mesh: PanelMesh):
+    """The cruiser fuselage's three seed modes (5.1.1) on every vertex of ``mesh``, the basis of
+    StructCruiserFuselage (:mod:`builders.cruiser_fuselage`)."""
+    from .cruiser_fuselage import modes_on_mesh
+    return modes_on_mesh(mesh)
 
 
 DATASETS = {d.name: d for d in [
@@ -219,8 +221,9 @@ DATASETS = {d.name: d for d in [
             description="the whole IC3X, rigid, for monolithic runs"),
     Dataset("cruiser_body", "cruiser",
             tuple(g for g in cruiser.COMPONENTS["body"] if g not in PROPULSION_FACES),
-            modes=_cruiser_body_modes,
-            description="AFRL cruiser fuselage (forebody, aftbody, engine outer surface)"),
+            modes=_cruiser_fuselage_modes,
+            description="AFRL cruiser fuselage (forebody, aftbody, engine outer surface) in "
+                        "its three elastic modes"),
     Dataset("cruiser_elevon", "cruiser", ("elevon_l",), surfaces=("elevon_l",), root_motion=True,
             modes=_sub_body_modes("cruiser_surface", "elevon_l"),
             description="left cruiser elevon (the right one by mirror_y)"),
@@ -231,6 +234,14 @@ DATASETS = {d.name: d for d in [
             tuple(g for g in cruiser.COMPONENTS["vehicle"] if g not in PROPULSION_FACES),
             surfaces=("elevon_l", "elevon_r", "rudder_l", "rudder_r"),
             description="the whole AFRL cruiser, rigid, for monolithic runs"),
+    # the seed's monolithic vehicle (6.1.1): the whole mesh deformed by the fuselage's three
+    # modes, the surfaces rigid but carried by the beam at their stations
+    Dataset("cruiser_vehicle_flexible", "cruiser",
+            tuple(g for g in cruiser.COMPONENTS["vehicle"] if g not in PROPULSION_FACES),
+            surfaces=("elevon_l", "elevon_r", "rudder_l", "rudder_r"),
+            modes=_cruiser_fuselage_modes,
+            description="the whole AFRL cruiser deformed by the fuselage's three elastic modes "
+                        "(surfaces rigid, following the fuselage), for monolithic runs"),
 ]}
 
 

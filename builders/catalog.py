@@ -12,7 +12,7 @@ from .thermal_rom.sample_case import sample_dataset as thermal_rom_sample
 from .thermal_vehicle.fin import rom_dataset as thermal_rom_fin
 from .thermal_vehicle.body import body_dataset as thermal_rom_body
 from .thermal_vehicle.elevon import rom_dataset as thermal_rom_elevon
-from . import heated_elevon
+from . import cruiser_fuselage, heated_elevon
 
 # A flight condition inside every aero dataset's envelope: Mach 6 at 22.9 km (the IC3X cruise)
 _AERO_INPUTS = {"Mach": 6.0, "p_inf": 3168.0, "T_inf": 218.9, "rho_inf": 0.0504,
@@ -106,6 +106,7 @@ SPECS: dict[str, FmuSpec] = {
         _aero_spec("AeroCruiserElevon", "cruiser_elevon"),
         _aero_spec("AeroCruiserRudder", "cruiser_rudder"),
         _aero_spec("AeroCruiserVehicle", "cruiser_vehicle"),
+        _aero_spec("AeroCruiserVehicleFlexible", "cruiser_vehicle_flexible"),
         _heating_spec("HeatIc3xBody", "ic3x_body"),
         _heating_spec("HeatIc3xFin", "ic3x_fin"),
         _heating_spec("HeatCruiserBody", "cruiser_body"),
@@ -138,6 +139,17 @@ SPECS: dict[str, FmuSpec] = {
             "shapes under aerodynamic generalised forces and enforced root motion; interface "
             "loads out.",
             {"Q[1]": 200.0, "Q[2]": -50.0, "u_root_dot[3]": 1e-3, "theta_root_dot[2]": 1e-3}),
+        FmuSpec(
+            name="StructCruiserFuselage", module="slaves.structure", cls="FreeBodyStructure",
+            description="AFRL cruiser fuselage structure, free main body in the three elastic "
+                        "modes of the Table 5.1 beam pair (Klock 2017, sections 2.7.1, 5.1.1: "
+                        "longitudinal bending, torsion, lateral bending): generalised "
+                        "aerodynamic forces and the four surfaces' interface loads in, modal "
+                        "amplitudes and the elastic motion of the surfaces' hinge points out.",
+            make_resources=cruiser_fuselage.structure_resources, stop_time=1.0,
+            step_size=1e-3, input_timing=InputTiming.END,
+            example_inputs={"Q[1]": 500.0, "Q[2]": -200.0, "F_att1[3]": -1.0e4,
+                            "M_att3[2]": 50.0}),
         _propulsion_spec("PropIc3x", "ic3x", {"phi": 0.25, "alpha": 0.05}),
         _propulsion_spec("PropCruiser", "cruiser", {"phi": 0.2, "alpha": 0.03, "p_inf": 2188.4,
                                                     "T_inf": 222.54}),
