@@ -397,7 +397,8 @@ def cruiser_monolithic(models_xml: Path) -> ssp.System:
     """The AFRL cruiser monolithic (seed 6.1.2): the 6-DOF body with one whole-vehicle aero FMU
     (AeroCruiserVehicle, load port 1; its four surfaces rigid, deflected by ``aero.delta``:
     elevon_l, elevon_r, rudder_l, rudder_r) and the scramjet (port 2). The vehicle dataset
-    carries no fuselage modes yet: this is the rigid monolithic vehicle."""
+    carries no fuselage modes: this is the rigid monolithic vehicle (the flexible one:
+    :func:`cruiser_monolithic_flexible`)."""
     mds = load_model_descriptions(models_xml, ("SixDofBody", "AeroCruiserVehicle",
                                                "PropCruiser"))
     b = SystemBuilder("cruiser_monolithic", "AFRL cruiser monolithic: 6-DOF body, whole-vehicle "
@@ -410,14 +411,37 @@ def cruiser_monolithic(models_xml: Path) -> ssp.System:
     return b.system(0.0, 3.0, 0.001, connector_order="use")
 
 
+def cruiser_monolithic_flexible(models_xml: Path) -> ssp.System:
+    """The flexible AFRL cruiser monolithic, as the seed builds it (6.1.1-6.1.2): one
+    whole-vehicle aero dataset deformed by the fuselage's three elastic modes
+    (AeroCruiserVehicleFlexible; its surfaces rigid, carried by the fuselage at their stations)
+    and the fuselage's free modes (StructCruiserFuselage) under that FMU's generalised forces,
+    with the 6-DOF body and the scramjet of :func:`cruiser_monolithic`."""
+    from .cruiser_fuselage import add_fuselage
+    mds = load_model_descriptions(models_xml, ("SixDofBody", "AeroCruiserVehicleFlexible",
+                                               "PropCruiser", "StructCruiserFuselage"))
+    b = SystemBuilder("cruiser_monolithic_flexible", "AFRL cruiser monolithic, flexible: 6-DOF "
+                                                     "body, whole-vehicle aero in the fuselage "
+                                                     "modes, fuselage structure, scramjet; Mach "
+                                                     "6 at 26 km")
+    ref = _add_cruiser_body(b, mds)
+    b.add("aero", mds["AeroCruiserVehicleFlexible"], dict(ref, method=1))
+    _feed_flight(b, "aero")
+    b.connect("aero.F", "body.F1")
+    b.connect("aero.M", "body.M1")
+    add_fuselage(b, mds)
+    return b.system(0.0, 3.0, 0.001)
+
+
 def cruiser_partitioned(models_xml: Path) -> ssp.System:
     """The AFRL cruiser partitioned (seed 6.1.1): the 6-DOF body with the fuselage aero
     (AeroCruiserBody, port 1) and the scramjet (port 2); the two elevons as displacement-driven
     sub-bodies (StructCruiserElevon, the right one by ``mirror_y``) with their aero, their
-    interface loads (force summation) into ports 3-4 at the hinge points; the two rudders' aero
-    loads about the CG into ports 5-6. Not yet partitioned as the seed: the catalog has no
-    fuselage structure FMU (the fuselage aero's modes stay at rest, the elevons' roots move
-    rigidly with the body) and no rudder structure FMU (the rudders are rigid)."""
+    interface loads (force summation) into ports 3-4 at the hinge points; the fuselage an
+    elastic free main body (StructCruiserFuselage, its three modes in the fuselage aero,
+    :mod:`.cruiser_fuselage`), the elevons mounted on it (their roots move with its elastic
+    motion, their interface loads drive it); the two rudders rigid (no rudder structure FMU),
+    their aero loads about their hinge points into ports 5-6 there and onto the fuselage."""
     return _cruiser_partitioned(models_xml, flexible=True)
 
 
@@ -433,15 +457,17 @@ def cruiser_partitioned_rigid(models_xml: Path) -> ssp.System:
 def _cruiser_partitioned(models_xml: Path, flexible: bool) -> ssp.System:
     """The partitioned cruiser: ``flexible`` the elevons as sub-bodies
     (:func:`cruiser_partitioned`), else rigid (:func:`cruiser_partitioned_rigid`)."""
+    from . import cruiser_fuselage as fuselage
     mds = load_model_descriptions(models_xml, ("SixDofBody", "AeroCruiserBody", "PropCruiser",
                                                "AeroCruiserElevon", "AeroCruiserRudder")
-                                  + (("StructCruiserElevon",) if flexible else ()))
-    ports = {}
-    if flexible:  # the elevons' interface loads act at their hinge points
+                                  + (("StructCruiserElevon", "StructCruiserFuselage")
+                                     if flexible else ()))
+    ports, hinges = {}, {}
+    if flexible:  # every surface's loads act at its hinge point
         cg = _cruiser_mass()["cg"]
         mesh = vehicle_mesh("cruiser", AERO_DATASETS["cruiser_vehicle"].n_panels)
-        for k, (surf, _, _) in enumerate(CRUISER_SURFACES[:2]):
-            root = mesh.hinges[surf][0]
+        for k, (surf, _, _) in enumerate(CRUISER_SURFACES):
+            hinges[surf] = root = mesh.hinges[surf][0]
             ports.update({f"r{k + 3}[{i + 1}]": float(root[i] - cg[i]) for i in range(3)})
         b = SystemBuilder("cruiser_partitioned", "AFRL cruiser partitioned: 6-DOF body, "
                                                  "fuselage aero, scramjet; elevons as sub-bodies "
@@ -456,13 +482,20 @@ def _cruiser_partitioned(models_xml: Path, flexible: bool) -> ssp.System:
     _feed_flight(b, "aero")
     b.connect("aero.F", "body.F1")
     b.connect("aero.M", "body.M1")
+    if flexible:
+        fuselage.add_fuselage(b, mds)
     for k, (surf, aero_fmu, mirror) in enumerate(CRUISER_SURFACES):
         af = f"aero_{surf}"
-        b.add(af, mds[aero_fmu], dict(ref, method=1, mirror_y=mirror))
+        # a rigid surface on the flexible fuselage: moments about its hinge (its port's point)
+        at = ({f"x_ref[{i + 1}]": float(hinges[surf][i]) for i in range(3)}
+              if flexible and k >= 2 else ref)
+        b.add(af, mds[aero_fmu], dict(at, method=1, mirror_y=mirror))
         _feed_flight(b, af)
-        if k >= 2 or not flexible:   # rigid surface: its loads about the CG into the body
+        if k >= 2 or not flexible:   # rigid surface: its loads into the body (and fuselage)
             b.connect(f"{af}.F", f"body.F{k + 3}")
             b.connect(f"{af}.M", f"body.M{k + 3}")
+            if flexible:
+                fuselage.load_rigid_surface(b, surf, af)
             continue
         sf = f"struct_{surf}"
         b.add(sf, mds["StructCruiserElevon"], {"mirror_y": mirror, "interface_force": 2})
@@ -477,6 +510,7 @@ def _cruiser_partitioned(models_xml: Path, flexible: bool) -> ssp.System:
                                   (f"{af}.Q{shapes}", f"{sf}.{ext}"))
         b.connect(f"{sf}.F_root", f"body.F{k + 3}")
         b.connect(f"{sf}.M_root", f"body.M{k + 3}")
+        fuselage.mount_sub_body(b, surf, sf)
     return b.system(0.0, 3.0, 0.001)
 
 
@@ -554,7 +588,9 @@ SYSTEMS = {"ic3x_rigid_glide": ic3x_rigid_glide, "ic3x_rigid_autopilot": ic3x_ri
            "panel_flutter_ss": panel_flutter_ss, "panel_flutter_clamped": panel_flutter_clamped,
            "cruiser_elevon_heating": cruiser_elevon_heating,
            "cruiser_elevon_flutter": cruiser_elevon_flutter,
-           "cruiser_monolithic": cruiser_monolithic, "cruiser_partitioned": cruiser_partitioned,
+           "cruiser_monolithic": cruiser_monolithic,
+           "cruiser_monolithic_flexible": cruiser_monolithic_flexible,
+           "cruiser_partitioned": cruiser_partitioned,
            "cruiser_partitioned_rigid": cruiser_partitioned_rigid}
 
 

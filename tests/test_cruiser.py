@@ -1,12 +1,13 @@
 """The AFRL cruiser's shipped systems (issue 12 items 2, 5): the scenarios check clean and each
 starts in its own trim (hsv trim of its [trim] table; the fragments' residual accelerations
 through freshly built FMUs below the trim tolerance, and the trim holding until the elevon
-step), the partitioned and monolithic trims agree as the seed's (6.1.1: rigid, and with
-flexible elevons), a short run of each converges in every window, and the partitioned vehicle
-(fuselage aero, elevons as displacement-driven sub-bodies, rigid rudders) pitches as the
-monolithic one (one whole-vehicle aero dataset, surfaces rigid) does (seed 6.1.2, Figures
-6.3-6.6): pitch angle and pitch rate RMSE between the two; with rigid elevons
-(cruiser_partitioned_rigid) the two are the same vehicle to 1e-4.
+step), the partitioned and monolithic trims agree as the seed's (6.1.1: rigid, and flexible:
+the elastic fuselage in both), a short run of each converges in every window, and the
+partitioned vehicle (fuselage aero and the fuselage's free modes, elevons as
+displacement-driven sub-bodies mounted on it, rigid rudders) pitches as the flexible
+monolithic one (one whole-vehicle aero dataset deformed by the fuselage modes, surfaces rigid)
+does (seed 6.1.2, Figures 6.3-6.6): pitch angle and pitch rate RMSE between the two; rigid
+(cruiser_partitioned_rigid against cruiser_monolithic) the two are the same vehicle to 1e-4.
 
 The scenarios run 3 s (seed 6.1.2); the tests run the first SHORT_STOP of them (the elevon step
 at 0.1 s inside), which takes about a minute for the three: the 3 s runs of the two the seed
@@ -30,10 +31,13 @@ from tests.benchmarks.compare_cruiser import pitch_rmse
 
 #: the shipped cruiser scenarios (cruiser_<variant>.toml): each with a [trim] table, and the
 #: residuals its trim zeroes
-TRIMMED = {"monolithic": {"body.a_b[1]", "body.a_b[3]", "body.omegadot_b[2]"},
-           "partitioned": {"body.a_b[1]", "body.a_b[3]", "body.omegadot_b[2]",
-                           "struct_elevon_l.d_dot[1]", "struct_elevon_r.d_dot[1]"},
-           "partitioned_rigid": {"body.a_b[1]", "body.a_b[3]", "body.omegadot_b[2]"}}
+RIGID_BODY = {"body.a_b[1]", "body.a_b[3]", "body.omegadot_b[2]"}
+FUSELAGE = {"struct.eta_dot[1]", "struct.eta_dot[2]", "struct.eta_dot[3]"}
+TRIMMED = {"monolithic": RIGID_BODY,
+           "monolithic_flexible": RIGID_BODY | FUSELAGE,
+           "partitioned": RIGID_BODY | FUSELAGE | {"struct_elevon_l.d_dot[1]",
+                                                   "struct_elevon_r.d_dot[1]"},
+           "partitioned_rigid": RIGID_BODY}
 VARIANTS = tuple(TRIMMED)
 SHORT_STOP = 0.2    # s: 200 aeroelastic windows, the elevon step at 0.1 s inside
 STEP_TIME = 0.1     # s: the open-loop elevon step of both scenarios
@@ -86,7 +90,8 @@ def test_the_cruiser_starts_in_its_own_trim(built, variant):
     FMUs as hsv run starts it, evaluated as the trim evaluates (the partitioned vehicle: one
     window of its plan, the elevons relaxed to their static deflection, then rolled back): the
     residual accelerations below the trim tolerance, 1e-9 (a fragment left stale by a change of
-    the system, its plan or its FMUs fails). Measured: monolithic 1.9e-14, partitioned 4.2e-13
+    the system, its plan or its FMUs fails). Measured (before the fuselage became elastic; the
+    elastic-fuselage fragments pass, their values not recorded): monolithic 1.9e-14, partitioned 4.2e-13
     (the trim's own cost 5.7e-16; this evaluation starts from the fragment's values, the trim's
     from the system's, and the interface loop converges each to within its 1e-5 m, a
     difference not traced further), rigid partitioned 1.5e-14."""
@@ -107,8 +112,9 @@ def test_partitioned_and_monolithic_trims_agree_as_the_seeds():
     """Seed 6.1.1 (Table 6.1 is not in its text; its narrative and conclusions): rigid, the
     partitioned and monolithic trims are under 5 % apart; flexible, they differ by at most
     0.45 deg of elevon and 0.017 of equivalence ratio. Ours (each fragment hsv trim of its own
-    system, the rigid two from the same initial guesses, the flexible one from the monolithic
-    trim to three digits; test_the_cruiser_starts_in_its_own_trim keeps them current):
+    system, the rigid two from the same initial guesses, the flexible ones from the rigid
+    monolithic trim to three digits; test_the_cruiser_starts_in_its_own_trim keeps them
+    current):
 
     - rigid (cruiser_partitioned_rigid against cruiser_monolithic): every variable within 5 %
       (the seed's bound) and within 3e-4 relative (measured 5.6e-6 alpha, 9.9e-7 elevon, 5.5e-7
@@ -118,23 +124,27 @@ def test_partitioned_and_monolithic_trims_agree_as_the_seeds():
       rad/s^2, over the pitch sensitivity to the elevon (about 3 rad/s^2 per rad) 1.1e-5 rad,
       1.2e-4 of the elevon, for each trim. The seed's "minor differences" came from its
       separately meshed parts.
-    - flexible (cruiser_partitioned, its elevons as sub-bodies in their static deflection,
-      against the rigid monolithic vehicle; neither has fuselage modes, so the two differ by
-      the elevons' flexibility alone, as the seed's pair differ by its surfaces' deformation):
-      elevon within 0.45 deg (measured 0.088 deg closer to neutral, 0.66 %), phi within 0.017
-      (measured 5.1e-4), alpha within the rigid bound 5 % (measured 4.1e-3 relative). And the
-      flexibility is seen: the elevon moves more than 0.1 % from the rigid partitioned trim
-      (measured 0.66 %), four times what the trims' tolerance allows between two trims of one
-      vehicle (2.4e-4, above)."""
-    mono, rigid, flexible = (_trim(v) for v in ("monolithic", "partitioned_rigid",
-                                                "partitioned"))
+    - flexible (cruiser_partitioned: the elastic fuselage as the main body, the elevons as
+      sub-bodies in their static deflection mounted on it; against cruiser_monolithic_flexible:
+      one whole-vehicle dataset deformed by the same three fuselage modes, surfaces rigid and
+      carried by the beam): elevon within 0.45 deg (measured 0.110 deg, the partitioned closer
+      to neutral), phi within 0.017 (measured 2.5e-4), alpha within the rigid bound 5 %
+      (measured 3.7e-3 relative). The two differ as the seed's pair do: the partitioned
+      elevons bend on their own and do not bend with the fuselage, the monolithic ones bend
+      with it alone. And the fuselage's flexibility is seen: the flexible monolithic elevon
+      moves more than 0.1 % from the rigid monolithic trim (measured 1.4 %, 0.19 deg), four
+      times what the trims' tolerance allows between two trims of one vehicle (2.4e-4,
+      above)."""
+    mono, rigid, flexible, mono_flexible = (
+        _trim(v) for v in ("monolithic", "partitioned_rigid", "partitioned",
+                           "monolithic_flexible"))
     for name, value in mono.items():
         assert abs(rigid[name] - value) < 0.05 * abs(value), (name, rigid[name], value)
         assert abs(rigid[name] - value) < 3e-4 * abs(value), (name, rigid[name], value)
-    assert abs(np.degrees(flexible["elevon"] - mono["elevon"])) < 0.45
-    assert abs(flexible["phi"] - mono["phi"]) < 0.017
-    assert abs(flexible["alpha"] - mono["alpha"]) < 0.05 * abs(mono["alpha"])
-    assert abs(flexible["elevon"] - rigid["elevon"]) > 1e-3 * abs(rigid["elevon"])
+    assert abs(np.degrees(flexible["elevon"] - mono_flexible["elevon"])) < 0.45
+    assert abs(flexible["phi"] - mono_flexible["phi"]) < 0.017
+    assert abs(flexible["alpha"] - mono_flexible["alpha"]) < 0.05 * abs(mono_flexible["alpha"])
+    assert abs(mono_flexible["elevon"] - mono["elevon"]) > 1e-3 * abs(mono["elevon"])
 
 
 def test_the_trim_burns_below_choking_with_the_exhaust_on_the_ramp_and_the_inlet_turn(
@@ -213,21 +223,23 @@ def test_the_trim_holds_until_the_elevon_step(short_runs, variant):
 
 
 def test_partitioned_and_monolithic_cruiser_pitch_alike(short_runs):
-    """After the -0.05 deg elevon step (pitch up): the change of the pitch rate since the step
-    within 25 % of the monolithic one's at the end of the run (measured 9.1 % ahead); the pitch
-    angle's change since the start, RMSE between the two, within 25 % of the monolithic pitch
-    angle's change (measured 6.8e-5 deg against 0.0045 deg); the pitch angle's RMSE itself
-    within that plus the trims' different pitch at the start (measured 0.0020 deg, of which
-    0.0019 deg is the flexible trim's lower alpha, 0.473 against 0.475 deg: the elevons, 13.3
-    deg since the inlet fix of issue 12, bend 6.5 cm at the tip under the trim load); and the
-    pitch rate's RMSE within 50 % of its peak (measured 0.0016 deg/s against 0.025 deg/s). They
-    differ by the elevons' flexibility alone: the rigid partitioned vehicle pitches as the
-    monolithic one to 1e-4 (test_the_rigid_partitioned_cruiser_pitches_as_the_monolithic_one).
+    """The flexible pair of seed 6.1.2: the partitioned vehicle (elastic fuselage, elevon
+    sub-bodies) against the flexible monolithic one (one whole-vehicle dataset in the fuselage
+    modes). After the -0.05 deg elevon step (pitch up): the change of the pitch rate since the
+    step within 25 % of the monolithic one's at the end of the run (measured 10.0 % ahead); the
+    pitch angle's change since the start, RMSE between the two, within 25 % of the monolithic
+    pitch angle's change (measured 7.6e-5 deg against 0.0045 deg); the pitch angle's RMSE
+    itself within that plus the trims' different pitch at the start (measured 0.0016 deg, the
+    trims' alpha 0.4432 against 0.4416 deg: the elevons bend 6.6 cm at the tip under the trim
+    load); and the pitch rate's RMSE within 50 % of its peak (measured 0.0016 deg/s against
+    0.025 deg/s). They differ by the elevons' own flexibility and by how the fuselage carries
+    them (below): the rigid pair pitches alike to 1e-4
+    (test_the_rigid_partitioned_cruiser_pitches_as_the_monolithic_one).
     Over the 3 s of the scenarios (python tests/benchmarks/compare_cruiser.py): see that
     benchmark's output; the vehicle is statically unstable (test_the_trimmed_cruiser_is_
     statically_unstable_as_its_elevon_step_assumes) and the partitioned one, ahead in pitch
     rate from the step on, separates from the monolithic one as the pitch-up grows."""
-    (_, mono), (_, part) = short_runs["monolithic"], short_runs["partitioned"]
+    (_, mono), (_, part) = short_runs["monolithic_flexible"], short_runs["partitioned"]
     np.testing.assert_allclose(part["time"], mono["time"])
     after = ~_pre_step(mono)
     k0 = np.flatnonzero(_pre_step(mono))[-1]
@@ -248,6 +260,16 @@ def test_partitioned_and_monolithic_cruiser_pitch_alike(short_runs):
     assert np.max(np.abs(part["struct_elevon_l.tip_deflection"])) > 1e-3
     np.testing.assert_allclose(part["struct_elevon_r.F_root[3]"],
                                part["struct_elevon_l.F_root[3]"], rtol=1e-6, atol=1e-3)
+    # the fuselage bends in both, alike: its longitudinal bending amplitude within 15 % of the
+    # monolithic one's at the start (the trims' loads) and at the end (measured -0.391 against
+    # -0.439, 11 %: the elevons' hinges 2.65 and 2.98 mm up). Most of it is how the two carry
+    # the fuselage's motion on the 13.4 deg elevons: the monolithic aero FMU turns the vertices'
+    # mode displacements with the deflected surface, the partitioned one moves the deflected
+    # elevon rigidly with its hinge; estimated from the elevons' root loads, the turned shapes
+    # put -151 of the -173 N of generalised force difference on the first mode
+    for k in (0, -1):
+        assert abs(part["struct.eta[1]"][k] - mono["struct.eta[1]"][k]) < 0.15 * abs(
+            mono["struct.eta[1]"][k]), (k, part["struct.eta[1]"][k], mono["struct.eta[1]"][k])
 
 
 def test_the_rigid_partitioned_cruiser_pitches_as_the_monolithic_one(short_runs):

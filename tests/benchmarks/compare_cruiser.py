@@ -7,8 +7,8 @@ time of each run with the per-FMU breakdown (the FMI calls timed from outside, a
 8-core 2 GHz Xeon.
 
     python tests/benchmarks/compare_cruiser.py [--stop T] [--fmu-dir DIR] [--out DIR]
-    python tests/benchmarks/compare_cruiser.py --variant partitioned_rigid --out DIR
-        # the rigid partitioned vehicle too (its RMSE against the monolithic CSV in DIR)
+    python tests/benchmarks/compare_cruiser.py --variant monolithic --variant partitioned_rigid
+        # the rigid pair too (the rigid partitioned RMSE against the rigid monolithic CSV)
     python tests/benchmarks/compare_cruiser.py --plot-only --out DIR   # figures of saved runs
 
 Not a test (tests/test_cruiser.py runs a stated shorter part and checks the RMSE); the machine
@@ -34,13 +34,19 @@ from hsv_cosim.fmus.physics.earth import R_MEAN  # noqa: E402
 from hsv_cosim.master.scenario import build, load_scenario  # noqa: E402
 from hsv_cosim.master.shipped import scenarios_dir  # noqa: E402
 
-VARIANTS = ("monolithic", "partitioned")
-#: every variant that may run: the seed's two and the rigid partitioned vehicle (seed 6.1.1's
-#: rigid pair; cruiser_partitioned_rigid.toml), which the seed gives no time history for
-ALL_VARIANTS = VARIANTS + ("partitioned_rigid",)
+#: the seed's two (6.1.2): the flexible monolithic vehicle (one whole-vehicle dataset in the
+#: fuselage modes) and the partitioned one (elastic fuselage, elevon sub-bodies)
+VARIANTS = ("monolithic_flexible", "partitioned")
+#: every variant that may run: the seed's two and the rigid pair (seed 6.1.1's rigid trims;
+#: cruiser_monolithic.toml, cruiser_partitioned_rigid.toml), which the seed gives no time
+#: history for
+ALL_VARIANTS = VARIANTS + ("monolithic", "partitioned_rigid")
+#: each partitioned variant's monolithic twin, the RMSE's reference
+TWIN = {"partitioned": "monolithic_flexible", "partitioned_rigid": "monolithic"}
 #: the seed's wall times for 3 s (6.1.2), minutes, 8-core 2.00 GHz Xeon
-SEED_WALL_MIN = {"monolithic": 14.0, "partitioned": 32.0}
-LINE_STYLE = {"monolithic": "-", "partitioned": "--", "partitioned_rigid": ":"}
+SEED_WALL_MIN = {"monolithic_flexible": 14.0, "partitioned": 32.0}
+LINE_STYLE = {"monolithic_flexible": "-", "partitioned": "--", "monolithic": "-.",
+              "partitioned_rigid": ":"}
 #: the seed's RMSE between the two over 3 s (chapter 7): pitch angle, deg; pitch rate, deg/s
 SEED_RMSE = {"theta_deg": 0.14, "q_deg_s": 0.58}
 #: (figure, seed figure, [(column, label, scale)]): what Figures 6.3-6.6 draw
@@ -177,10 +183,10 @@ def main(argv=None):
         (args.out / f"timing_{tag}_{args.stop:g}s.json").write_text(json.dumps(timing, indent=1))
     results = {v: _read(args.out / f"cruiser_{v}.csv") for v in ALL_VARIANTS
                if (args.out / f"cruiser_{v}.csv").is_file()}
-    for v in ALL_VARIANTS[1:]:
-        if v in results and "monolithic" in results:
-            r = pitch_rmse(results["monolithic"], results[v])
-            print(f"\nRMSE {v} - monolithic: pitch angle {r['theta_deg']:.4f} deg, pitch rate "
+    for v, twin in TWIN.items():
+        if v in results and twin in results:
+            r = pitch_rmse(results[twin], results[v])
+            print(f"\nRMSE {v} - {twin}: pitch angle {r['theta_deg']:.4f} deg, pitch rate "
                   f"{r['q_deg_s']:.4f} deg/s (seed, partitioned, over 3 s: "
                   f"{SEED_RMSE['theta_deg']} deg, {SEED_RMSE['q_deg_s']} deg/s)")
     for p in draw_figures(results, args.out):
