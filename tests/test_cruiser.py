@@ -266,7 +266,8 @@ def test_partitioned_and_monolithic_cruiser_pitch_alike(short_runs):
     # the fuselage's motion on the 13.4 deg elevons: the monolithic aero FMU turns the vertices'
     # mode displacements with the deflected surface, the partitioned one moves the deflected
     # elevon rigidly with its hinge; estimated from the elevons' root loads, the turned shapes
-    # put -151 of the -173 N of generalised force difference on the first mode
+    # put -153 of the -173 N of generalised force difference on the first mode (the
+    # translation at the hinge turned by 13.44 deg about the hinge axis against the root loads)
     for k in (0, -1):
         assert abs(part["struct.eta[1]"][k] - mono["struct.eta[1]"][k]) < 0.15 * abs(
             mono["struct.eta[1]"][k]), (k, part["struct.eta[1]"][k], mono["struct.eta[1]"][k])
