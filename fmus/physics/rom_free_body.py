@@ -363,13 +363,24 @@ def free_body_three_level_step(state: FreeBodyLevels, f_next, k, *, c=None, f_ce
     h = state.dt
     f1 = as_vector("f_next", f_next, n)
     fc = np.zeros(n) if f_centred is None else as_vector("f_centred", f_centred, n)
-    K = as_square("k", k, n)
-    C = np.zeros((n, n)) if c is None else as_square("c", c, n)
     e0, em1 = state.eta, state.eta_prev
-    H1 = np.eye(n) / (h * h) + C / (2.0 * h) + K / 3.0
-    rhs = ((f1 + state.f + state.f_prev) / 3.0 + fc + (2.0 * e0 - em1) / (h * h)
-           + C @ em1 / (2.0 * h) - K @ (e0 + em1) / 3.0)
-    e1 = np.linalg.solve(H1, rhs)
+    if np.ndim(k) == 1 and (c is None or np.ndim(c) == 1):
+        # diagonal k and c (the modal model at its reference state): the dense form below with
+        # its products by diagonal matrices done elementwise, H1 diagonal; the same values to
+        # the bit (a product's sum of exact zeros adds nothing, LAPACK's solve of a diagonal
+        # system divides: tests/physics/test_structural_rom.py), without the (n, n) arrays
+        kd = as_vector("k", k, n)
+        cd = np.zeros(n) if c is None else as_vector("c", c, n)
+        rhs = ((f1 + state.f + state.f_prev) / 3.0 + fc + (2.0 * e0 - em1) / (h * h)
+               + cd * em1 / (2.0 * h) - kd * (e0 + em1) / 3.0)
+        e1 = rhs / (1.0 / (h * h) + cd / (2.0 * h) + kd / 3.0)
+    else:
+        K = as_square("k", k, n)
+        C = np.zeros((n, n)) if c is None else as_square("c", c, n)
+        H1 = np.eye(n) / (h * h) + C / (2.0 * h) + K / 3.0
+        rhs = ((f1 + state.f + state.f_prev) / 3.0 + fc + (2.0 * e0 - em1) / (h * h)
+               + C @ em1 / (2.0 * h) - K @ (e0 + em1) / 3.0)
+        e1 = np.linalg.solve(H1, rhs)
     if not np.isfinite(e1).all():
         raise ValueError("the step produced non-finite modal coordinates (check the inputs)")
     new = FreeBodyLevels(state.t + h, h, e1, e0.copy(), f1, state.f.copy())

@@ -107,7 +107,7 @@ from .rom_three_level import backward_rate, second_difference, start_level, thre
 __all__ = [
     "SubBodyModel", "SubBodyState", "SubBodyOutputs", "sub_body_initial_state", "sub_body_step",
     "sub_body_discrete_energy", "root_displacement_update", "seed_interface_force",
-    "sub_body_static_interface_force",
+    "sub_body_static_interface_force", "sub_body_advance",
 ]
 
 
@@ -500,41 +500,77 @@ def sub_body_step(model: SubBodyModel, state: SubBodyState, f_next, *, x_r_next=
         if v1 is None:
             v1 = backward_rate(xr1, state.x_r, state.x_r_prev, h)
     fT = None if f_thermal is None else as_vector("f_thermal", f_thermal, m)
+    fr1 = None if f_root_next is None else as_vector("f_root_next", f_root_next, nr)
+    if stiffness_levels == "levelwise":
+        new, d_dot, d_ddot_c, F_r = _advance(model, state, f1, xr1, v1, interface_force, fr1,
+                                             levelwise=True)
+    else:
+        new, d_dot, d_ddot_c, F_r = sub_body_advance(model, state, f1, xr1, v1, interface_force,
+                                                     fr1)
+    d1, d0, dm1 = new.d, state.d, state.d_prev
+    if not np.isfinite(d1).all():
+        raise ValueError("the step produced non-finite modal coordinates (check the model and inputs)")
+    d_dot_c = (d1 - dm1) / (2.0 * h)                                         # (2.106)
+    x_u1 = model.U @ xr1 + model.Phi @ d1 if with_x_u else None              # (2.117)
+    dT = np.zeros(m) if fT is None else model.static_modal_deflection(fT)
+    F_wb = -model._Kr_d @ (d1 - dT)                                          # (2.119)
+    # the public step's levels own their arrays (sub_body_advance shares them with ``state``)
+    new = SubBodyState(new.t, h, d1, d0.copy(), f1, state.f.copy(), new.g, state.g.copy(),
+                       xr1, state.x_r.copy(), v1, new.f_r.copy(), new.f_r_prev.copy())
+    out = SubBodyOutputs(d1.copy(), d_dot, d_dot_c, d_ddot_c, xr1.copy(), x_u1, F_r,
+                         float(state.t), F_wb)
+    return new, out
 
+
+def sub_body_advance(model: SubBodyModel, state: SubBodyState, f_next, x_r_next, x_r_dot_next,
+                     interface_force="seed", f_root_next=None):
+    """The arithmetic of :func:`sub_body_step` (``stiffness_levels="seed"``, the root motion
+    given) without its argument checks and without the outputs a structure FMU does not publish
+    (``x_u``, ``F_wb``, the centred rate): for a caller whose inputs are already checked, finite
+    float arrays of the model's shapes, e.g. an FMU's inputs (checked when they were set).
+
+    ``f_next`` (m,), ``x_r_next``, ``x_r_dot_next`` (n_r,), ``f_root_next`` (n_r,, or None) become
+    arrays of the new state: the caller must not change them afterwards. The new state shares
+    level n's arrays with ``state`` (a state is never changed in place).  ``interface_force`` is
+    ``"seed"`` or ``"summation"`` (not checked).  Returns ``(new_state, d'(n+1), d''(n),
+    F_r)``: the same values, to the bit, as :func:`sub_body_step` gives in ``new_state``,
+    ``outputs.d_dot``, ``outputs.d_ddot_centred`` and ``outputs.F_r`` (the same operations in
+    the same order). A non-finite result is not refused here (the FMU's output check does).
+    """
+    return _advance(model, state, f_next, x_r_next, x_r_dot_next, interface_force, f_root_next)
+
+
+def _advance(model, state, f1, xr1, v1, form, fr1, levelwise=False):
+    """:func:`sub_body_advance`, also with ``stiffness_levels="levelwise"``."""
+    h = state.dt
     d0, dm1 = state.d, state.d_prev
     mh2, H3, H4 = model.three_level_matrices(h)
-    k = model.k_uu
     a_r = second_difference(xr1, state.x_r, state.x_r_prev, h)              # (2.111)
     H2 = (f1 + state.f + state.f_prev) / 3.0 + model.G @ a_r                # (2.114)
-    if stiffness_levels == "seed":
+    if not levelwise:
         rhs = H2 + H3 @ d0 + H4 @ dm1                                       # (2.115-2.116)
     else:
         rhs = H2 + mh2 @ (2.0 * d0 - dm1) - (state.g + state.g_prev) / 3.0
     rhs = rhs + model.c_uu @ dm1 / (2.0 * h)        # damping c d' with the central difference
     d1 = _solve(model.h1_factor(h), rhs)                                     # (2.112)
-    if not np.isfinite(d1).all():
-        raise ValueError("the step produced non-finite modal coordinates (check the model and inputs)")
-
-    d_dot_c = (d1 - dm1) / (2.0 * h)                                         # (2.106)
     d_ddot_c = second_difference(d1, d0, dm1, h)                             # (2.107)
-    x_u1 = model.U @ xr1 + model.Phi @ d1 if with_x_u else None              # (2.117)
     # (2.118): -M_ru x_u'' - K_ru x_u(avg) [- M_rr x_r'' - K_rr x_r(avg)], x_u = U x_r + Phi d
     xr_avg = (xr1 + state.x_r + state.x_r_prev) / 3.0
     d_avg = (d1 + d0 + dm1) / 3.0
-    zero = np.zeros(nr)
-    fr1 = zero if f_root_next is None else as_vector("f_root_next", f_root_next, nr)
+    zero = _ZEROS.get(model.n_r)
+    if zero is None:
+        zero = _ZEROS[model.n_r] = _read_only(np.zeros(model.n_r))[0]
+    fr1 = zero if fr1 is None else fr1
     fr0 = zero if state.f_r is None else state.f_r
     frm1 = zero if state.f_r_prev is None else state.f_r_prev
-    F_r = _interface_force(model, interface_force, a_r, d_ddot_c, xr_avg, d_avg,
-                           (fr1 + fr0 + frm1) / 3.0)
-    dT = np.zeros(m) if fT is None else model.static_modal_deflection(fT)
-    F_wb = -model._Kr_d @ (d1 - dT)                                          # (2.119)
+    F_r = _interface_force(model, form, a_r, d_ddot_c, xr_avg, d_avg, (fr1 + fr0 + frm1) / 3.0)
+    new = SubBodyState(state.t + h, h, d1, d0, f1, state.f, model.k_uu @ d1, state.g,
+                       xr1, state.x_r, v1, fr1, fr0)
+    return new, backward_rate(d1, d0, dm1, h), d_ddot_c, F_r
 
-    new = SubBodyState(state.t + h, h, d1, d0.copy(), f1, state.f.copy(), k @ d1, state.g.copy(),
-                       xr1, state.x_r.copy(), v1, fr1.copy(), fr0.copy())
-    out = SubBodyOutputs(d1.copy(), backward_rate(d1, d0, dm1, h), d_dot_c, d_ddot_c,
-                         xr1.copy(), x_u1, F_r, float(state.t), F_wb)
-    return new, out
+
+#: read-only zero vectors by length: the external root load left out
+_ZEROS: dict[int, np.ndarray] = {}
 
 
 def _interface_force(model: SubBodyModel, form, a_r, d_ddot, xr_avg, d_avg, fr_avg):

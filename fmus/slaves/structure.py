@@ -561,14 +561,15 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
                                           x_r_dot0=vr0, x_r_ddot0=ar0, f0=f, f_root0=f_root,
                                           t0=current_time)
         self.a_r = (x_r - 2.0 * s.x_r + s.x_r_prev) / step_size ** 2
-        self.state, out = sb.sub_body_step(model, s, f, x_r_next=x_r, x_r_dot_next=v_r,
-                                           f_thermal=f_T, interface_force=form,
-                                           f_root_next=f_root, with_x_u=False)
+        # sub_body_step's arithmetic without its checks (the inputs were checked when set, the
+        # outputs are checked after the step) and without the outputs not published here (the
+        # thermal load f_T enters f; sub_body_step uses it apart only for F_wb, 2.119)
+        self.state, d_dot, _, F_r = sb.sub_body_advance(model, s, f, x_r, v_r, form, f_root)
         # (2.118) is the level-n value of the scheme (centred at the step's start: its central
         # differences need the end level); the main body takes it as such when it runs the same
         # scheme (FreeBodyStructure integrator 2), which makes the coupled pair the three-level
         # scheme of the assembled structure
-        self._publish(out.d, out.d_dot, out.F_r, x_r, v_r)
+        self._publish(self.state.d, d_dot, F_r, x_r, v_r)
         self.r[self.o_omega1] = omega_1
         return True
 

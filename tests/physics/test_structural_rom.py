@@ -22,7 +22,7 @@ from hsv_cosim.fmus.physics.rom_free_body import (
     modal_damping)
 from hsv_cosim.fmus.physics.rom_sub_body import (
     SubBodyModel, root_displacement_update, seed_interface_force, sub_body_discrete_energy,
-    sub_body_initial_state, sub_body_static_interface_force, sub_body_step)
+    sub_body_advance, sub_body_initial_state, sub_body_static_interface_force, sub_body_step)
 
 TWO_PI = 2.0 * np.pi
 
@@ -950,6 +950,79 @@ def test_steps_are_pure_and_states_copyable():
     b = free_body_step(fb_copy, 0.1, [1.0, 2.0], [4.0, 9.0])
     np.testing.assert_array_equal(a.eta, b.eta)
     np.testing.assert_array_equal(fb.eta, [1.0, 0.0])
+
+
+def _old_sub_body_step(mdl, st, f1, xr1, v1, form, fr1):
+    """The arithmetic of sub_body_step as it was before sub_body_advance (d1, d'(n+1), F_r and
+    the new levels), written out: the reference the fast path must equal to the bit."""
+    h = st.dt
+    d0, dm1 = st.d, st.d_prev
+    _, H3, H4 = mdl.three_level_matrices(h)
+    a_r = (xr1 - 2.0 * st.x_r + st.x_r_prev) / (h * h)
+    rhs = (f1 + st.f + st.f_prev) / 3.0 + mdl.G @ a_r + H3 @ d0 + H4 @ dm1
+    rhs = rhs + mdl.c_uu @ dm1 / (2.0 * h)
+    fac = mdl.h1_factor(h)
+    d1 = fac[2](fac[1][0], rhs, lower=fac[1][1])[0]
+    d_ddot = (d1 - 2.0 * d0 + dm1) / (h * h)
+    xr_avg, d_avg = (xr1 + st.x_r + st.x_r_prev) / 3.0, (d1 + d0 + dm1) / 3.0
+    zero = np.zeros(mdl.n_r)
+    fr_avg = ((zero if fr1 is None else fr1) + (zero if st.f_r is None else st.f_r)
+              + (zero if st.f_r_prev is None else st.f_r_prev)) / 3.0
+    if form == "seed":
+        F_r = -(mdl._Mr_r @ a_r + mdl._Mr_d @ d_ddot) - (mdl._S @ xr_avg + mdl._Kr_d @ d_avg)
+    else:
+        F_r = -mdl.M_G @ a_r + mdl.G.T @ d_ddot - mdl._S @ xr_avg + fr_avg
+    return d1, (3.0 * d1 - 4.0 * d0 + dm1) / (2.0 * h), F_r, mdl.k_uu @ d1
+
+
+@pytest.mark.parametrize("form", ["seed", "summation"])
+def test_sub_body_advance_equals_the_old_step_to_the_bit(form):
+    """The FMU's fast path (sub_body_advance: no argument checks, levels shared) and
+    sub_body_step give, over 30 steps with random loads, root motion and root loads, exactly
+    the values of the step as written before (:func:`_old_sub_body_step`); sub_body_step's
+    levels are independent of the state they came from, sub_body_advance's share its arrays."""
+    mdl = SubBodyModel(**coupled_model(), M_rr=np.eye(2), K_rr=np.eye(2),
+                       c_uu=0.1 * np.ones(5))
+    rng = np.random.default_rng(7)
+    h = 0.01
+    fast = slow = sub_body_initial_state(mdl, h, d0=rng.standard_normal(5),
+                                         f0=rng.standard_normal(5), f_root0=np.ones(2))
+    for n in range(30):
+        f1, xr1, v1 = rng.standard_normal(5), rng.standard_normal(2), rng.standard_normal(2)
+        fr1 = None if n % 3 == 0 else rng.standard_normal(2)
+        d1, d_dot, F_r, g1 = _old_sub_body_step(mdl, fast, f1, xr1, v1, form, fr1)
+        before_slow, before_fast = slow, fast
+        slow, out = sub_body_step(mdl, slow, f1, x_r_next=xr1, x_r_dot_next=v1,
+                                  interface_force=form, f_root_next=fr1)
+        fast, f_dot, _, f_F = sub_body_advance(mdl, fast, f1.copy(), xr1.copy(), v1.copy(),
+                                               form, None if fr1 is None else fr1.copy())
+        for a, b in [(d1, fast.d), (d1, slow.d), (d1, out.d), (d_dot, f_dot), (d_dot, out.d_dot),
+                     (F_r, f_F), (F_r, out.F_r), (g1, fast.g), (g1, slow.g)]:
+            assert np.array_equal(a, b)
+        # sub_body_step's levels own their arrays, sub_body_advance's share level n's
+        assert not np.shares_memory(slow.d_prev, before_slow.d)
+        assert not np.shares_memory(slow.f_prev, before_slow.f)
+        assert fast.d_prev is before_fast.d and fast.f_prev is before_fast.f
+
+
+@pytest.mark.parametrize("n", [2, 6, 17])
+def test_free_body_diagonal_step_equals_the_dense_step_to_the_bit(n):
+    """The free body's three-level step with diagonal k and c (the elementwise path) equals the
+    step with the same k and c as (n, n) matrices (the dense path: products and LAPACK's solve)
+    to the bit, over 40 steps with random loads and stiffnesses over 10 decades; also with
+    c left out (zero damping)."""
+    rng = np.random.default_rng(n)
+    w2 = (TWO_PI * 10.0 ** rng.uniform(-1.0, 4.0, n)) ** 2
+    w2[0] = 0.0  # a rigid mode
+    for c in (2.0 * 0.02 * np.sqrt(w2), None):
+        C = None if c is None else np.diag(c)
+        h = 1e-3
+        diag = dense = free_body_levels_initial(rng.standard_normal(n), h, w2, c=c)
+        for _ in range(40):
+            f1, fc = rng.standard_normal(n) * 100.0, rng.standard_normal(n)
+            diag, r1 = free_body_three_level_step(diag, f1, w2, c=c, f_centred=fc)
+            dense, r2 = free_body_three_level_step(dense, f1, np.diag(w2), c=C, f_centred=fc)
+            assert np.array_equal(diag.eta, dense.eta) and np.array_equal(r1, r2)
 
 
 # ------------------------------------------------------------------------------------------------
