@@ -454,48 +454,69 @@ def cruiser_partitioned_rigid(models_xml: Path) -> ssp.System:
     return _cruiser_partitioned(models_xml, flexible=False)
 
 
-def _cruiser_partitioned(models_xml: Path, flexible: bool) -> ssp.System:
-    """The partitioned cruiser: ``flexible`` the elevons as sub-bodies
-    (:func:`cruiser_partitioned`), else rigid (:func:`cruiser_partitioned_rigid`)."""
-    from . import cruiser_fuselage as fuselage
+def cruiser_partitioned_rigid_surfaces(models_xml: Path) -> ssp.System:
+    """:func:`cruiser_partitioned` with all four surfaces rigid on the elastic fuselage: the
+    seed's flexible comparison (6.1: "to allow each model to have the same number of elastic
+    degrees of freedom, the lifting surfaces are assumed rigid"), the partitioned twin of
+    :func:`cruiser_monolithic_flexible` with the same three elastic DOFs. Each surface's aero
+    loads about its hinge point into its body port there and onto the fuselage; the surfaces do
+    not follow the fuselage's elastic motion (seed 6.1.1: "the partitioned solution control
+    surfaces do not deform with the fuselage")."""
+    return _cruiser_partitioned(models_xml, flexible=False, fuselage=True)
+
+
+_PARTITIONED = {  # (elevon sub-bodies, elastic fuselage): system name, description
+    (True, True): ("cruiser_partitioned", "AFRL cruiser partitioned: 6-DOF body, fuselage aero "
+                   "and free modes, scramjet; elevons as sub-bodies with their aero; rigid "
+                   "rudders; Mach 6 at 26 km"),
+    (False, False): ("cruiser_partitioned_rigid", "AFRL cruiser partitioned, rigid: 6-DOF body, "
+                     "fuselage aero, scramjet; rigid elevons and rudders with their aero; Mach 6 "
+                     "at 26 km"),
+    (False, True): ("cruiser_partitioned_rigid_surfaces", "AFRL cruiser partitioned: 6-DOF "
+                    "body, fuselage aero and free modes, scramjet; rigid elevons and rudders "
+                    "with their aero; Mach 6 at 26 km"),
+}
+
+
+def _cruiser_partitioned(models_xml: Path, flexible: bool, fuselage: bool | None = None
+                         ) -> ssp.System:
+    """The partitioned cruiser: ``flexible`` the elevons as sub-bodies, else rigid;
+    ``fuselage`` (default: ``flexible``) the elastic fuselage (StructCruiserFuselage) as the
+    main body, the surfaces' loads on it at their hinge points."""
+    from . import cruiser_fuselage as fus
+    fuselage = flexible if fuselage is None else fuselage
     mds = load_model_descriptions(models_xml, ("SixDofBody", "AeroCruiserBody", "PropCruiser",
                                                "AeroCruiserElevon", "AeroCruiserRudder")
-                                  + (("StructCruiserElevon", "StructCruiserFuselage")
-                                     if flexible else ()))
+                                  + (("StructCruiserElevon",) if flexible else ())
+                                  + (("StructCruiserFuselage",) if fuselage else ()))
     ports, hinges = {}, {}
-    if flexible:  # every surface's loads act at its hinge point
+    if flexible or fuselage:  # every surface's loads act at its hinge point
         cg = _cruiser_mass()["cg"]
         mesh = vehicle_mesh("cruiser", AERO_DATASETS["cruiser_vehicle"].n_panels)
         for k, (surf, _, _) in enumerate(CRUISER_SURFACES):
             hinges[surf] = root = mesh.hinges[surf][0]
             ports.update({f"r{k + 3}[{i + 1}]": float(root[i] - cg[i]) for i in range(3)})
-        b = SystemBuilder("cruiser_partitioned", "AFRL cruiser partitioned: 6-DOF body, "
-                                                 "fuselage aero, scramjet; elevons as sub-bodies "
-                                                 "with their aero; rigid rudders; Mach 6 at 26 km")
-    else:
-        b = SystemBuilder("cruiser_partitioned_rigid", "AFRL cruiser partitioned, rigid: 6-DOF "
-                                                       "body, fuselage aero, scramjet; rigid "
-                                                       "elevons and rudders with their aero; "
-                                                       "Mach 6 at 26 km")
+    b = SystemBuilder(*_PARTITIONED[(flexible, fuselage)])
     ref = _add_cruiser_body(b, mds, ports)
     b.add("aero", mds["AeroCruiserBody"], dict(ref, method=1))
     _feed_flight(b, "aero")
     b.connect("aero.F", "body.F1")
     b.connect("aero.M", "body.M1")
-    if flexible:
-        fuselage.add_fuselage(b, mds)
+    if fuselage:
+        fus.add_fuselage(b, mds)
     for k, (surf, aero_fmu, mirror) in enumerate(CRUISER_SURFACES):
         af = f"aero_{surf}"
-        # a rigid surface on the flexible fuselage: moments about its hinge (its port's point)
+        sub_body = flexible and k < 2
+        # a rigid surface at its own port's point: moments about its hinge
         at = ({f"x_ref[{i + 1}]": float(hinges[surf][i]) for i in range(3)}
-              if flexible and k >= 2 else ref)
+              if hinges and not sub_body else ref)
         b.add(af, mds[aero_fmu], dict(at, method=1, mirror_y=mirror))
         _feed_flight(b, af)
-        if k >= 2 or not flexible:   # rigid surface: its loads into the body (and fuselage)
+        if not sub_body:   # rigid surface: its loads into the body (and fuselage)
             b.connect(f"{af}.F", f"body.F{k + 3}")
             b.connect(f"{af}.M", f"body.M{k + 3}")
-            if flexible:
-                fuselage.load_rigid_surface(b, surf, af)
+            if fuselage:
+                fus.load_rigid_surface(b, surf, af)
             continue
         sf = f"struct_{surf}"
         b.add(sf, mds["StructCruiserElevon"], {"mirror_y": mirror, "interface_force": 2})
@@ -510,7 +531,8 @@ def _cruiser_partitioned(models_xml: Path, flexible: bool) -> ssp.System:
                                   (f"{af}.Q{shapes}", f"{sf}.{ext}"))
         b.connect(f"{sf}.F_root", f"body.F{k + 3}")
         b.connect(f"{sf}.M_root", f"body.M{k + 3}")
-        fuselage.mount_sub_body(b, surf, sf)
+        if fuselage:
+            fus.mount_sub_body(b, surf, sf)
     return b.system(0.0, 3.0, 0.001)
 
 
@@ -591,7 +613,8 @@ SYSTEMS = {"ic3x_rigid_glide": ic3x_rigid_glide, "ic3x_rigid_autopilot": ic3x_ri
            "cruiser_monolithic": cruiser_monolithic,
            "cruiser_monolithic_flexible": cruiser_monolithic_flexible,
            "cruiser_partitioned": cruiser_partitioned,
-           "cruiser_partitioned_rigid": cruiser_partitioned_rigid}
+           "cruiser_partitioned_rigid": cruiser_partitioned_rigid,
+           "cruiser_partitioned_rigid_surfaces": cruiser_partitioned_rigid_surfaces}
 
 
 def write_systems(models_xml: Path) -> list[Path]:

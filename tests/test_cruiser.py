@@ -37,7 +37,8 @@ TRIMMED = {"monolithic": RIGID_BODY,
            "monolithic_flexible": RIGID_BODY | FUSELAGE,
            "partitioned": RIGID_BODY | FUSELAGE | {"struct_elevon_l.d_dot[1]",
                                                    "struct_elevon_r.d_dot[1]"},
-           "partitioned_rigid": RIGID_BODY}
+           "partitioned_rigid": RIGID_BODY,
+           "partitioned_rigid_surfaces": RIGID_BODY | FUSELAGE}
 VARIANTS = tuple(TRIMMED)
 SHORT_STOP = 0.2    # s: 200 aeroelastic windows, the elevon step at 0.1 s inside
 STEP_TIME = 0.1     # s: the open-loop elevon step of both scenarios
@@ -131,19 +132,25 @@ def test_partitioned_and_monolithic_trims_agree_as_the_seeds():
       to neutral), phi within 0.017 (measured 2.5e-4), alpha within the rigid bound 5 %
       (measured 3.7e-3 relative). The two differ as the seed's pair do: the partitioned
       elevons bend on their own and do not bend with the fuselage, the monolithic ones bend
-      with it alone. And the fuselage's flexibility is seen: the flexible monolithic elevon
-      moves more than 0.1 % from the rigid monolithic trim (measured 1.4 %, 0.19 deg), four
-      times what the trims' tolerance allows between two trims of one vehicle (2.4e-4,
-      above)."""
-    mono, rigid, flexible, mono_flexible = (
-        _trim(v) for v in ("monolithic", "partitioned_rigid", "partitioned",
-                           "monolithic_flexible"))
+      with it alone. The seed's own flexible pair (6.1: surfaces rigid in both, the same
+      three elastic DOFs; cruiser_partitioned_rigid_surfaces against the same monolithic
+      vehicle) within the same bounds (measured 0.060 deg of elevon, 2.8e-4 of phi, 8.4e-3
+      of alpha): what is left is the surfaces riding the fuselage's bending in the monolithic
+      vehicle only, as the seed explains its differences. And the fuselage's flexibility is
+      seen: the flexible monolithic elevon moves more than 0.1 % from the rigid monolithic
+      trim (measured 1.4 %, 0.19 deg), four times what the trims' tolerance allows between
+      two trims of one vehicle (2.4e-4, above)."""
+    mono, rigid, mono_flexible = (_trim(v) for v in ("monolithic", "partitioned_rigid",
+                                                     "monolithic_flexible"))
     for name, value in mono.items():
         assert abs(rigid[name] - value) < 0.05 * abs(value), (name, rigid[name], value)
         assert abs(rigid[name] - value) < 3e-4 * abs(value), (name, rigid[name], value)
-    assert abs(np.degrees(flexible["elevon"] - mono_flexible["elevon"])) < 0.45
-    assert abs(flexible["phi"] - mono_flexible["phi"]) < 0.017
-    assert abs(flexible["alpha"] - mono_flexible["alpha"]) < 0.05 * abs(mono_flexible["alpha"])
+    for variant in ("partitioned", "partitioned_rigid_surfaces"):
+        flexible = _trim(variant)
+        assert abs(np.degrees(flexible["elevon"] - mono_flexible["elevon"])) < 0.45, variant
+        assert abs(flexible["phi"] - mono_flexible["phi"]) < 0.017, variant
+        assert abs(flexible["alpha"] - mono_flexible["alpha"]) < 0.05 * abs(
+            mono_flexible["alpha"]), variant
     assert abs(mono_flexible["elevon"] - mono["elevon"]) > 1e-3 * abs(mono["elevon"])
 
 

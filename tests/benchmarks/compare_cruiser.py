@@ -40,13 +40,15 @@ VARIANTS = ("monolithic_flexible", "partitioned")
 #: every variant that may run: the seed's two and the rigid pair (seed 6.1.1's rigid trims;
 #: cruiser_monolithic.toml, cruiser_partitioned_rigid.toml), which the seed gives no time
 #: history for
-ALL_VARIANTS = VARIANTS + ("monolithic", "partitioned_rigid")
-#: each partitioned variant's monolithic twin, the RMSE's reference
-TWIN = {"partitioned": "monolithic_flexible", "partitioned_rigid": "monolithic"}
+ALL_VARIANTS = VARIANTS + ("monolithic", "partitioned_rigid", "partitioned_rigid_surfaces")
+#: each partitioned variant's monolithic twin, the RMSE's reference (the rigid surfaces on the
+#: elastic fuselage: the seed's own flexible comparison, 6.1, the same three elastic DOFs)
+TWIN = {"partitioned": "monolithic_flexible", "partitioned_rigid": "monolithic",
+        "partitioned_rigid_surfaces": "monolithic_flexible"}
 #: the seed's wall times for 3 s (6.1.2), minutes, 8-core 2.00 GHz Xeon
 SEED_WALL_MIN = {"monolithic_flexible": 14.0, "partitioned": 32.0}
 LINE_STYLE = {"monolithic_flexible": "-", "partitioned": "--", "monolithic": "-.",
-              "partitioned_rigid": ":"}
+              "partitioned_rigid": ":", "partitioned_rigid_surfaces": (0, (5, 1, 1, 1))}
 #: the seed's RMSE between the two over 3 s (chapter 7): pitch angle, deg; pitch rate, deg/s
 SEED_RMSE = {"theta_deg": 0.14, "q_deg_s": 0.58}
 #: (figure, seed figure, [(column, label, scale)]): what Figures 6.3-6.6 draw
@@ -99,7 +101,7 @@ def draw_figures(results: dict, out_dir: Path) -> list[Path]:
         for ax, (col, label, scale) in zip(axes, panels):
             for v, res in results.items():
                 y = tracks[v][col] if col in tracks[v] else res[col]
-                ax.plot(res["time"], scale * np.asarray(y), LINE_STYLE[v], label=v)
+                ax.plot(res["time"], scale * np.asarray(y), linestyle=LINE_STYLE[v], label=v)
             ax.set_ylabel(label)
             ax.grid(True, alpha=0.3)
         axes[0].legend()
