@@ -4,8 +4,11 @@ the same run, so that figures from two machines (or two loads of one) compare.
 
     python tests/benchmarks/bench_ic3x_doublet.py [--stop T] [--shift] [--fmu-dir DIR]
         [--csv OUT] [--compare BASE.csv] [--no-predictor] [--interval H] [--profile OUT]
-        [--single-fins] [--coarse-body] [--shaft-fins]
+        [--single-fins] [--coarse-body] [--shaft-fins] [--cpu]
 
+``--cpu`` times the breakdown and the total in the process's CPU seconds (all its threads)
+instead of wall seconds: on a loaded shared machine the wall figures grow with the load, the
+CPU figures much less (the before/after pairs of issue 13 are stated in them).
 ``--shift`` moves the fin doublet (0.5-0.9 s) into the first 0.3 s, compressed twice (steps at
 0.05, 0.15 and 0.25 s), so a short run covers the smooth phase and the doublet. ``--compare``
 prints, per recorded signal, the largest difference against a CSV of an earlier run over that
@@ -77,21 +80,28 @@ def shift_doublet(inputs: dict) -> None:
             table["times"] = [t if t < 0.5 else 0.05 + (t - 0.5) / 2 for t in table["times"]]
 
 
+#: the clock of the breakdown and the total: wall time, or with ``--cpu`` this process's CPU time
+#: (every thread: the aero kernels' numba threads count), what a loaded shared machine does not
+#: inflate (the wall figures are then the CPU figures times the load's share)
+CLOCK = time.perf_counter
+
+
 def instrument(components) -> dict:
     """Wrap every component's FMI methods with a timer and a counter (per component and call
     kind: ``stats[name][kind] = [calls, seconds]``)."""
     stats = defaultdict(lambda: defaultdict(lambda: [0, 0.0]))
+    clock = CLOCK
     for name, comp in components.items():
         for method, kind in CALLS.items():
             fn = getattr(comp, method)
 
             def timed(*a, _fn=fn, _cell=stats[name][kind], **kw):
-                t0 = time.perf_counter()
+                t0 = clock()
                 try:
                     return _fn(*a, **kw)
                 finally:
                     _cell[0] += 1
-                    _cell[1] += time.perf_counter() - t0
+                    _cell[1] += clock() - t0
             setattr(comp, method, timed)
     return stats
 
@@ -130,9 +140,9 @@ def run(stop: float, shift: bool, fmu_dirs, csv: Path, interval: float | None,
             import cProfile
             prof = cProfile.Profile()
             prof.enable()
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         summary = sim.run()
-        wall = time.perf_counter() - t0
+        wall = CLOCK() - t0
         if prof is not None:
             prof.disable()
             prof.dump_stats(str(profile))
@@ -147,7 +157,8 @@ def report(stop, wall, summary, stats, ref, empty, rows=ROWS):
     print(f"\nIC3X aeroelastic doublet, {stop:g} s simulated, {windows} windows")
     print(f"machine reference (shock-expansion, 21,315 panels, mean of before and after): "
           f"{ref * 1e3:.3f} ms")
-    print(f"wall: {wall:.1f} s, {wall / stop:.1f} wall s per simulated s "
+    what = "CPU" if CLOCK is time.process_time else "wall"
+    print(f"{what}: {wall:.1f} s, {wall / stop:.1f} {what} s per simulated s "
           f"({wall / stop / ref:,.0f} reference evaluations per simulated s)")
     print("iterations per window: " + ", ".join(
         f"{g} {n:.2f}" for g, n in summary["mean_iterations"].items()))
@@ -158,7 +169,7 @@ def report(stop, wall, summary, stats, ref, empty, rows=ROWS):
     state = sum(kinds["state"][1] for kinds in stats.values())
     table["FMU state (save + restore)"] = state
     table["master (engine, accelerators, CSV)"] = wall - sum(table.values())
-    print(f"\n| item | wall s per simulated s |\n| --- | --- |")
+    print(f"\n| item | {what} s per simulated s |\n| --- | --- |")
     for label, s in table.items():
         print(f"| {label} | {s / stop:.2f} |")
     print(f"| total | {wall / stop:.2f} |")
@@ -211,10 +222,15 @@ def main(argv=None):
                     help="four single-fin aero FMUs instead of the fin set")
     ap.add_argument("--coarse-body", action="store_true",
                     help="the body aero on the coarse mesh (AeroIc3xBodyCoarse)")
+    ap.add_argument("--cpu", action="store_true",
+                    help="time the breakdown and the total in this process's CPU seconds, not "
+                         "wall seconds (a loaded shared machine)")
     ap.add_argument("--shaft-fins", action="store_true",
                     help="the fins on their root shafts (AeroIc3xFinSetShaft, "
                          "StructIc3xFinShaft)")
     args = ap.parse_args(argv)
+    global CLOCK
+    CLOCK = time.process_time if args.cpu else time.perf_counter
     dirs = [Path(d) for d in args.fmu_dir] + [REPO / "build" / "fmus"]
     ref_before = machine_reference()
     wall, summary, stats, empty = run(args.stop, args.shift, dirs, args.csv, args.interval,
