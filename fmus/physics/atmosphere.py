@@ -37,6 +37,8 @@ scalars, 0-d arrays) give Python ``float`` outputs.
 
 from __future__ import annotations
 
+import bisect
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -190,6 +192,8 @@ def us1976(z):
         If any altitude is outside [H_MIN, H_MAX] or not finite (NaN, inf); the
         message names the (first) offending value in m and the limits.
     """
+    if type(z) is float:  # the 6-DOF's one altitude per step: the same operations on floats
+        return _us1976_scalar(z)
     zz = np.asarray(z, dtype=float)
     scalar = zz.ndim == 0
     zf = np.atleast_1d(zz)
@@ -215,3 +219,30 @@ def us1976(z):
 
     shape = zz.shape
     return AtmosphereState(*(_out(v.reshape(shape), scalar) for v in (t, p, rho, a)))
+
+
+_H_BASE_F, _LAPSE_F = _H_BASE.tolist(), _LAPSE.tolist()
+_T_BASE_F, _P_BASE_F = _T_BASE.tolist(), _P_BASE.tolist()
+
+
+def _us1976_scalar(z: float) -> AtmosphereState:
+    """:func:`us1976` of one altitude (a Python float): the array path's operations in the same
+    order on floats (numpy's float64 exp and power call the C library's, as ``math.exp`` and
+    ``**`` do; sqrt is correctly rounded), the same values to the bit (tested on a grid over
+    the range and every layer base), without the array path's ~100 numpy calls."""
+    if not (math.isfinite(z) and H_MIN <= z <= H_MAX):
+        _check_range(np.atleast_1d(z))  # raises, with the array path's message
+    h = R0_GEOPOTENTIAL * z / (R0_GEOPOTENTIAL + z)
+    b = min(max(bisect.bisect_right(_H_BASE_F, h) - 1, 0), len(_H_BASE_F) - 1)
+    hb, tb, pb, lb = _H_BASE_F[b], _T_BASE_F[b], _P_BASE_F[b], _LAPSE_F[b]
+    tm = tb + lb * (h - hb)
+    if lb == 0.0:
+        p = pb * math.exp(-_GMR * (h - hb) / tb)
+    else:
+        p = pb * (tb / tm) ** (_GMR / lb)
+    rho = p * M0 / (R_STAR * tm)
+    m_ratio = 1.0 if z < _Z_MRATIO_0 else float(np.interp(z, _Z_MRATIO, _M_RATIO))
+    return AtmosphereState(tm * m_ratio, p, rho, math.sqrt(GAMMA * R_STAR * tm / M0))
+
+
+_Z_MRATIO_0 = float(_Z_MRATIO[0])

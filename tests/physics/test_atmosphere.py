@@ -382,3 +382,18 @@ def test_arrays_keep_shape_and_match_pointwise():
     assert us1976([0.0, 1000.0]).T.shape == (2,)
     assert us1976(np.empty(0)).p.shape == (0,)
     assert geopotential_altitude(z).shape == (2, 3, 4)
+
+
+def test_float_path_equals_the_array_path_to_the_bit():
+    """A Python float takes the scalar path (the 6-DOF's one altitude per step); it gives the
+    array path's values exactly on 90,001 altitudes over the whole range (every metre-ish),
+    at every layer base (where the layer index changes) and on the 80-86 km molecular-weight
+    grid (where the interpolation's segment changes)."""
+    from hsv_cosim.fmus.physics import atmosphere as atm
+    bases = atm._H_BASE * atm.R0_GEOPOTENTIAL / (atm.R0_GEOPOTENTIAL - atm._H_BASE)  # Z of each H_b
+    z = np.concatenate([np.linspace(H_MIN, H_MAX, 90_001), bases, np.nextafter(bases, 0.0),
+                        atm._Z_MRATIO])
+    z = z[(z >= H_MIN) & (z <= H_MAX)]
+    table = us1976(z)
+    for k, zk in enumerate(z.tolist()):
+        assert tuple(us1976(zk)) == tuple(float(v[k]) for v in table), zk
