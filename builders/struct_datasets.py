@@ -182,11 +182,9 @@ def thermal_surrogate(b: dict, te, basis, basis_note: str, training=None):
 
     # stated to 3 significant digits: on a shaft the anchored form's errors carry the round-off
     # of adding the shaft's large constant stiffness back (1e-4 of freq_max_rel between solver
-    # stacks, tests/builders_structures/test_reproducibility.py), which no statement needs; its
-    # range-normalised RMSE is left out: for the outputs the anchoring holds constant it is
-    # round-off over round-off (0.030 against 0.033 between two solver stacks)
-    err_a = {k: float(f"{v:.3g}") for k, v in surrogates.errors(_Anchored(), test, scale).items()
-             if k != "nrmse_max"}
+    # stacks, tests/builders_structures/test_reproducibility.py), which no statement needs (the
+    # range-normalised RMSE leaves out the outputs constant to round-off, surrogates.errors)
+    err_a = {k: float(f"{v:.3g}") for k, v in surrogates.errors(_Anchored(), test, scale).items()}
     model.meta.update(
         anchored_test_errors=err_a,
         stated_error=_up_to_3_digits(max(err["max_rel"], err_a["max_rel"])),

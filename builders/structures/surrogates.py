@@ -20,8 +20,10 @@ Surrogates
     squares), and ``y~ = U_r Sigma_r R_svd^T d~`` (3.8), premultiplied into one matrix. The model
     states its training error exactly: ``||S - S~||_F^2 = sum_{i>r} sigma_i^2 (truncation)
     + ||Sigma_r (V_r^T - R_svd^T d)||_F^2 (regression)`` (the two parts are orthogonal because
-    U_r is orthogonal to the discarded left vectors). With every singular vector kept the model
-    *is* the least-squares polynomial (b): truncation is its only difference.
+    U_r is orthogonal to the discarded left vectors), and its r retained singular values only
+    (the discarded ones can be the FE data's round-off: on the IC3X fin's shaft 9e-9 and 4e-9 of
+    sigma_1 under two solver stacks). With every singular vector kept the model *is* the
+    least-squares polynomial (b): truncation is its only difference.
 (b) **Least-squares polynomial** (seed 3.2.1, (3.9)-(3.11)) of degree d in c, per output.
 (c) **Kriging** with SMT's KRG (the DACE-style model the seed used through Matlab's dacefit):
     trends constant/linear/quadratic and correlations pow_exp (power 1.9), abs_exp, squar_exp,
@@ -50,7 +52,7 @@ training set (single entries of f change sign inside the box). Reported on the h
 RMS and maximum of |y~ - y| / scale over every output and sample ("rms_rel", "max_rel"), the same for the k block
 and the f block separately, the largest relative error of the reduced-model frequencies
 (eigenvalues of k~ against those of k), and the seed's NRMSE (6.7) (RMS over the range of each
-output, worst output).
+output, worst output, among the outputs whose range exceeds ``RANGE_RTOL`` of their scale).
 """
 from __future__ import annotations
 
@@ -65,6 +67,15 @@ from scipy.stats import qmc
 from hsv_cosim.fmus.physics import surrogate_eval as se
 
 from . import canonical
+
+#: an output whose range over the held-out set is below this fraction of its scale is constant
+#: to round-off and has no range-normalised error (6.7): the samples come from stiff
+#: eigenproblems fixed to ~1e-9 relative (tests/builders_structures/test_reproducibility.py); on
+#: the IC3X fin's shaft four off-diagonal k entries, zero by the modes' symmetry, range over
+#: 1e-9 to 4e-8 of their scale and moved by 60 % between solver stacks, the NRMSE with them by
+#: 7 %. The smallest range of a varying output there is 4e-3 of its scale: 1e-6 is a margin of
+#: 25 above the round-off and 4000 below that.
+RANGE_RTOL = 1e-6
 
 KRIGING_TRENDS = ("constant", "linear", "quadratic")
 KRIGING_CORRELATIONS = ("pow_exp", "abs_exp", "squar_exp", "matern32", "matern52",
@@ -137,8 +148,8 @@ def fit_svd(train: SampleSet, degree=2, n_basis=None, energy_tol=1e-12, scale=No
     Keeps ``n_basis`` singular vectors, or (default) the fewest whose discarded relative energy
     sum_{i>r} sigma_i^2 / sum sigma_i^2 is at most ``energy_tol``. ``scale``: per-output scale
     (default: max |y - mean| over the training set). The returned model's ``meta`` holds the
-    singular values, r, and the stated training error (Frobenius norm of the scaled training
-    residual) split into ``truncation_error`` and ``regression_error``.
+    r retained singular values, r, and the stated training error (Frobenius norm of the scaled
+    training residual) split into ``truncation_error`` and ``regression_error``.
     """
     C, Y = train.C, train.Y
     s, m = Y.shape
@@ -163,7 +174,7 @@ def fit_svd(train: SampleSet, degree=2, n_basis=None, energy_tol=1e-12, scale=No
     W = (U[:, :r] * sig[:r]) @ R.T                             # U Sigma R^T (3.8)
     trunc = math.sqrt(energy[r]) if r < len(sig) else 0.0
     reg = float(np.linalg.norm(sig[:r, None] * (V - d @ R).T))
-    meta = {"method": "svd_regression", "n_basis": r, "singular_values": sig.tolist(),
+    meta = {"method": "svd_regression", "n_basis": r, "singular_values": sig[:r].tolist(),
             "truncation_error": trunc, "regression_error": reg,
             "training_error_fro": math.hypot(trunc, reg),
             "training_error_note": "Frobenius norm of (Y - Y~)/scale over the training samples",
@@ -302,9 +313,11 @@ def errors(model, test: SampleSet, scale):
     k_pred, _ = se.unpack(Yp, n)
     w_true = np.sqrt(np.abs(np.linalg.eigvalsh(k_true)))
     w_pred = np.sqrt(np.abs(np.linalg.eigvalsh(0.5 * (k_pred + np.swapaxes(k_pred, 1, 2)))))
+    # (6.7) over the outputs that vary: a range within RANGE_RTOL of the scale is round-off (an
+    # entry zero by symmetry), and its error over it round-off over round-off
     rng = Y.max(axis=0) - Y.min(axis=0)
-    rng[rng == 0] = 1.0
-    nrmse = np.sqrt(np.mean((Yp - Y) ** 2, axis=0)) / rng
+    varies = rng > RANGE_RTOL * np.broadcast_to(scale, rng.shape)
+    nrmse = np.sqrt(np.mean((Yp - Y)[:, varies] ** 2, axis=0)) / rng[varies]
     extra = {}
     if hasattr(model, "roundoff"):
         extra["roundoff"] = float(np.max(model.roundoff(test.C) / scale))
@@ -314,7 +327,7 @@ def errors(model, test: SampleSet, scale):
         "k_rms_rel": float(np.sqrt(np.mean(E[:, :nk] ** 2))), "k_max_rel": float(E[:, :nk].max()),
         "f_rms_rel": float(np.sqrt(np.mean(E[:, nk:] ** 2))), "f_max_rel": float(E[:, nk:].max()),
         "freq_max_rel": float(np.max(np.abs(w_pred / w_true - 1.0))),
-        "nrmse_max": float(nrmse.max()),
+        "nrmse_max": float(nrmse.max()) if nrmse.size else 0.0,
     }
 
 

@@ -284,10 +284,14 @@ def test_svd_training_error_within_stated_truncation(data, degree, n_basis):
     stated = m.meta["training_error_fro"]
     assert resid <= stated * (1 + 1e-9) and resid >= stated * (1 - 1e-9)
     assert stated >= m.meta["truncation_error"]
-    sig = np.asarray(m.meta["singular_values"])
+    # the metadata states the r retained singular values of the scaled, centred sample matrix
+    # and the truncation error of the discarded ones: checked against an SVD of our own (the
+    # same LAPACK routine; 1e-12 of sigma_1 is 1e4 x eps)
     r = m.meta["n_basis"]
-    assert math.isclose(m.meta["truncation_error"], float(np.sqrt(np.sum(sig[r:] ** 2))),
-                        rel_tol=1e-12, abs_tol=1e-300)
+    own = np.linalg.svd(((train.Y - m.mean) / m.scale).T, compute_uv=False)
+    np.testing.assert_allclose(m.meta["singular_values"], own[:r], rtol=0, atol=1e-12 * own[0])
+    assert math.isclose(m.meta["truncation_error"], float(np.sqrt(np.sum(own[r:] ** 2))),
+                        rel_tol=1e-9, abs_tol=1e-12 * own[0])
     ls = sg.fit_least_squares(train, degree)
     # differs from least squares by at most the truncation (in scaled units)
     d = np.linalg.norm((m.predict(train.C) - ls.predict(train.C)) / m.scale)
