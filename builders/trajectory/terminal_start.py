@@ -149,7 +149,7 @@ def path_record(times, states) -> dict:
     the re-integrated solution there): what the thermal analyses fly (builders/thermal_vehicle/
     flight.py, TERMINAL), as the seed's heat transfer flew its GPOPS-II states (6.2.4)."""
     h, v = np.asarray(states, float)[[0, 2]]
-    mach = v / np.array([float(us1976(x).a) for x in h])
+    mach = v / us1976(h).a
     return {"path_time_s": list(times), "path_alt_m": [round(float(x), 2) for x in h],
             "path_mach": [round(float(x), 6) for x in mach]}
 

@@ -83,6 +83,24 @@ def test_committed_fragment_is_a_fresh_generation(built, representative, committ
                                                              sample["alt"]), atol=1.0)
 
 
+def test_path_record_is_the_atmosphere_point_by_point():
+    """path_record calls us1976 once on all the path's altitudes: the same digits as one call
+    per point (the 0-d array path it took before and the scalar float path alike), over the
+    terminal phase's altitudes and speeds, 0 to 30 km and 400 to 3300 m/s."""
+    rng = np.random.default_rng(7)
+    n = 400
+    h = np.concatenate([[0.0, 11000.0, 20000.0, 30000.0], rng.uniform(0.0, 30000.0, n)])
+    v = rng.uniform(400.0, 3300.0, len(h))
+    states = np.vstack([h, rng.uniform(0.0, 1e5, len(h)), v, rng.uniform(-1.0, 0.0, len(h))])
+    times = list(np.arange(len(h)) * 0.1)
+    rec = terminal_start.path_record(times, states)
+    for a_of in (lambda x: us1976(np.float64(x)).a, lambda x: us1976(float(x)).a):
+        mach = [round(float(vi / a_of(hi)), 6) for hi, vi in zip(h, v)]
+        assert rec["path_mach"] == mach
+    assert rec["path_alt_m"] == [round(float(x), 2) for x in h]
+    assert rec["path_time_s"] == times
+
+
 def test_a_run_stopping_on_its_window_grid_is_compared_where_it_ends(representative, committed):
     """A run on 10 ms windows stops at 37.46 s, short of the optimiser's 37.4697: it is compared
     with the optimiser's path at its last record (a run that flew the path exactly differs by
