@@ -184,11 +184,11 @@ class ThermalCoordinates:
         if self.static.sur is None:
             return None
         c = self.r[self.k_c]
-        key = tuple(float(x) for x in c)
+        key = tuple(c.tolist())  # plain floats (a generator of float(x) and np.any cost 10x)
         if key != self.c_key:
             self._check_box(c)
             self.c_key = key
-        return (key, c.copy()) if np.any(c) else None
+        return (key, c) if any(key) else None  # c: a copy already (fancy indexing)
 
     def _thermal_kf(self, c):
         """(k(c), f_T(c)), anchored at the reference."""
