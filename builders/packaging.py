@@ -249,10 +249,15 @@ def _package_relative(path: Path, roots: dict[str, Path]) -> str:
     raise ValueError(f"{path} is not in {sorted(roots)}")
 
 
-def _imported_sources(path: Path, roots: dict[str, Path]) -> set[Path]:
-    """Files of the packages ``roots`` (top-level name -> folder) that ``path`` imports,
-    relatively or absolutely, anywhere in the module (one level)."""
-    tree = ast.parse(path.read_bytes(), filename=str(path))
+def _parse(path: Path) -> ast.Module:
+    return ast.parse(path.read_bytes(), filename=str(path))
+
+
+def _imported_sources(path: Path, roots: dict[str, Path], tree: ast.Module | None = None
+                      ) -> set[Path]:
+    """Files of the packages ``roots`` (top-level name -> folder) that ``path`` (parsed:
+    ``tree``) imports, relatively or absolutely, anywhere in the module (one level)."""
+    tree = _parse(path) if tree is None else tree
     found = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom) and node.level:
@@ -280,25 +285,57 @@ def _imported_sources(path: Path, roots: dict[str, Path]) -> set[Path]:
     return found
 
 
+#: the module-level name under which a builder module lists the data files it reads
+RECIPE_DATA = "RECIPE_DATA"
+
+
+def recipe_data(path: Path, tree: ast.Module | None = None) -> list[tuple[str, str]]:
+    """The data files the module at ``path`` (parsed: ``tree``) declares it reads: its
+    module-level ``RECIPE_DATA = ((package, resource), ...)``, a literal (read without
+    importing the module)."""
+    tree = _parse(path) if tree is None else tree
+    for node in tree.body:
+        targets = (node.targets if isinstance(node, ast.Assign)
+                   else [node.target] if isinstance(node, ast.AnnAssign) else [])
+        if any(isinstance(t, ast.Name) and t.id == RECIPE_DATA for t in targets):
+            return [(str(p), str(r)) for p, r in ast.literal_eval(node.value)]
+    return []
+
+
+def _resource_file(package: str, resource: str) -> Path:
+    """The file of ``resource`` in ``package`` (source tree or install alike)."""
+    from importlib.resources import files
+    return Path(str(files(package) / resource))
+
+
 def data_recipe_hash(make_resources: Callable[[Path], None]) -> str:
-    """Hash of what generates an FMU's data: the maker's name (which names its dataset) and the
+    """Hash of what generates an FMU's data: the maker's name (which names its dataset), the
     source of its module with everything it imports from ``builders`` and ``fmus``,
-    transitively. Not the data's bytes (see :func:`hsv_cosim.fmus.contract.content_guid`)."""
+    transitively, and the data files those modules read (their :data:`RECIPE_DATA`: the IC3X
+    terminal start fragment, on whose path the thermal ROMs are trained; no other file is read
+    by a dataset build, measured by auditing every file each catalog maker opens). Not the
+    data's bytes (see :func:`hsv_cosim.fmus.contract.content_guid`)."""
     roots = {"hsv_cosim.builders": BUILDERS_DIR, "hsv_cosim.fmus": FMUS_DIR}
     package, _, rest = make_resources.__module__.partition(".")
     package2, _, rest = rest.partition(".")
     todo = [roots[f"{package}.{package2}"].joinpath(*rest.split(".")).with_suffix(".py")]
     seen: set[Path] = set()
+    data: set[tuple[str, str]] = set()
     while todo:
         path = todo.pop().resolve()
         if path in seen:
             continue
         seen.add(path)
-        todo.extend(_imported_sources(path, roots) - seen)
+        tree = _parse(path)
+        todo.extend(_imported_sources(path, roots, tree) - seen)
+        data.update(recipe_data(path, tree))
     h = hashlib.sha256(f"{make_resources.__module__}.{make_resources.__name__}".encode())
     for path in sorted(seen):
         h.update(_package_relative(path, roots).encode() + b"\0"
                  + hashlib.sha256(path.read_bytes()).digest())
+    for package, resource in sorted(data):
+        h.update(f"{package}/{resource}".encode() + b"\0"
+                 + hashlib.sha256(_resource_file(package, resource).read_bytes()).digest())
     return h.hexdigest()
 
 

@@ -48,7 +48,11 @@ from .polars import _FmuAero
 #: the schedule's input and the fragment's place in the shipped scenarios
 ALPHA_INPUT = "autopilot.alpha_cmd"
 RATE_INPUT = "autopilot.q_cmd"
-FRAGMENT = Path("models_xml/scenarios/terminal/ic3x_terminal.schedule.toml")
+#: the data files this module reads, (package, resource): in the data recipe hash of every FMU
+#: whose maker imports it (builders/packaging.py data_recipe_hash), so that regenerating the
+#: fragment marks the thermal ROMs trained on its path stale
+RECIPE_DATA = (("hsv_cosim.models_xml.scenarios.terminal", "ic3x_terminal.schedule.toml"),)
+FRAGMENT = Path("models_xml/scenarios/terminal") / RECIPE_DATA[0][1]
 #: the 6-DOF body's earth_model for the optimiser's sphere: 1, round non-rotating
 ROUND_EARTH = 1
 #: terminal-phase CG, m aft of the nose (seed Table 5.3, reserve fuel): the moment reference
@@ -61,8 +65,8 @@ def committed_start() -> dict:
     installed package (``hsv_cosim.models_xml``): what the terminal-phase systems start from."""
     import tomllib
     from importlib.resources import files
-    text = (files("hsv_cosim.models_xml.scenarios.terminal") / FRAGMENT.name).read_text(
-        encoding="utf-8")
+    package, name = RECIPE_DATA[0]
+    text = (files(package) / name).read_text(encoding="utf-8")
     return tomllib.loads(text)
 
 

@@ -107,6 +107,35 @@ def test_data_recipe_follows_the_generating_code(tmp_path, monkeypatch):
     assert packaging.data_recipe_hash(aero_datasets.resource_maker("ic3x_fin")) != a
 
 
+#: the FMUs whose data recipe reads the IC3X terminal start fragment: the thermal ROMs trained on
+#: its path (builders/thermal_vehicle/flight.py TERMINAL) and the structures whose thermoelastic
+#: surrogates are trained in those ROMs' coordinate boxes; and, as the recipe follows modules,
+#: not functions (a needless rebuild, never a stale FMU), the cruiser elevon's, whose makers
+#: import the same modules (thermal_vehicle/flight.py, struct_datasets.py) for other functions
+TRAINED_ON_TERMINAL_PATH = {"ThermalIc3xFin", "ThermalIc3xBody", "StructIc3xFin",
+                            "StructIc3xFinShaft", "StructIc3xBody"}
+SHARING_ITS_MODULES = {"ThermalCruiserElevon", "StructCruiserElevon", "StructCruiserElevonHeated",
+                       "AeroCruiserElevonClamped"}
+
+
+def test_data_recipe_follows_the_data_files_it_reads(monkeypatch):
+    """A change to the terminal start fragment (a data file, not Python) changes the recipe hash
+    of the FMUs trained on its path, and of no other FMU."""
+    from hsv_cosim.builders import catalog
+    from hsv_cosim.builders.trajectory import terminal_start
+    assert terminal_start.RECIPE_DATA == (("hsv_cosim.models_xml.scenarios.terminal",
+                                           terminal_start.FRAGMENT.name),)
+    fragment = packaging._resource_file(*terminal_start.RECIPE_DATA[0]).resolve()
+    assert fragment == (Path(__file__).resolve().parents[2] / terminal_start.FRAGMENT)
+    makers = {n: s.make_resources for n, s in catalog.SPECS.items() if s.make_resources}
+    before = {n: packaging.data_recipe_hash(m) for n, m in makers.items()}
+    real_read = Path.read_bytes
+    monkeypatch.setattr(Path, "read_bytes",
+                        lambda p: real_read(p) + (b"#" if p.resolve() == fragment else b""))
+    changed = {n for n, m in makers.items() if packaging.data_recipe_hash(m) != before[n]}
+    assert changed == TRAINED_ON_TERMINAL_PATH | SHARING_ITS_MODULES
+
+
 def test_unknown_unit_is_refused():
     with pytest.raises(ValueError, match="furlong"):
         unit_definitions({"m", "furlong"})
