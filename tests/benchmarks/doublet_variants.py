@@ -90,3 +90,55 @@ def shaft_fins(sc: Scenario, folder: Path, fmu_dirs) -> Scenario:
     ssp.write_system(systems.ic3x_aeroelastic_finset_shaft(folder), path, for_libcosim=False)
     sc.system_path = path
     return sc
+
+
+def write_coarse_scenario(folder: Path, fmu_dirs, source: Path | None = None) -> Path:
+    """The shipped doublet on the coarse body mesh as a scenario file of its own, to be trimmed
+    on that mesh (``hsv trim``) and run from its own trim: in ``folder``, the coarse system
+    (:func:`coarse_body`) and ``ic3x_aeroelastic_doublet_coarse.toml``, the shipped scenario's
+    text with its system, its ``initial_from`` (``trim/ic3x_aeroelastic_doublet_coarse.trim.toml``
+    beside it, written by ``hsv trim``) and its [trim] table's starts (the shipped trim's values:
+    the coarse trim is near) changed. Returns the scenario's path. Then::
+
+        hsv trim FOLDER/ic3x_aeroelastic_doublet_coarse.toml --fmu-dir DIR
+        python tests/benchmarks/bench_ic3x_doublet.py --cpu --fmu-dir DIR \\
+            --scenario FOLDER/ic3x_aeroelastic_doublet_coarse.toml --compare FINE.csv
+    """
+    import tomllib
+    from hsv_cosim.master.scenario import load_scenario
+    src = Path(source) if source else (Path(__file__).resolve().parents[2] / "models_xml"
+                                       / "scenarios" / "ic3x_aeroelastic_doublet.toml")
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    sc = coarse_body(load_scenario(src, fmu_dirs=fmu_dirs), folder)
+    text = src.read_text()
+    spec = tomllib.loads(text)
+    trim = tomllib.loads((src.parent / spec["initial_from"]).read_text())["trim"]["variables"]
+    name = "ic3x_aeroelastic_doublet_coarse"
+    lines = text.splitlines(keepends=True)
+    current = None
+    for k, line in enumerate(lines):
+        if line.startswith("system = "):
+            lines[k] = f'system = "{sc.system_path.resolve()}"\n'
+        elif line.startswith("initial_from = "):
+            lines[k] = f'initial_from = "trim/{name}.trim.toml"\n'
+        if line.startswith("[[trim.variables]]"):
+            current = ""
+        elif current == "" and line.startswith("name = "):
+            current = tomllib.loads(line)["name"]
+        elif current and line.startswith("start = "):
+            lines[k] = f"start = {trim[current]!r}  # the fine mesh's trim\n"
+            current = None
+    path = folder / f"{name}.toml"
+    path.write_text("".join(lines))
+    return path
+
+
+if __name__ == "__main__":
+    import argparse
+    ap = argparse.ArgumentParser(description="write the doublet's coarse-body scenario "
+                                             "(write_coarse_scenario)")
+    ap.add_argument("folder", type=Path)
+    ap.add_argument("--fmu-dir", action="append", default=[])
+    args = ap.parse_args()
+    print(write_coarse_scenario(args.folder, [Path(d) for d in args.fmu_dir]))
