@@ -298,3 +298,28 @@ def test_the_rigid_partitioned_cruiser_pitches_as_the_monolithic_one(short_runs)
     r = pitch_rmse(mono, rigid)
     assert r["theta_deg"] < 1e-3 * np.degrees(np.ptp(mono["body.euler[2]"])), r
     assert r["q_deg_s"] < 1e-3 * np.degrees(np.max(np.abs(mono["body.omega_b[2]"]))), r
+
+
+def test_rigid_surfaces_on_the_elastic_fuselage_pitch_as_the_monolithic_one(short_runs):
+    """The seed's own flexible pair (6.1: surfaces rigid in both, the fuselage's three elastic
+    DOFs): cruiser_partitioned_rigid_surfaces against cruiser_monolithic_flexible. The
+    pitch-rate change after the step within 5 % of the monolithic one's (measured 1.0 %; the
+    elastic elevons' partitioned vehicle: 10.0 %), the pitch response's RMSE (pitch angle less
+    its start) within 2 % of the monolithic pitch angle's change (measured 0.08 %), the pitch
+    rate's RMSE within 2 % of its peak (measured 0.44 %). What still differs is the fuselage's
+    static bending, -0.392 against -0.439 (the surfaces riding it in the monolithic vehicle
+    only, test_partitioned_and_monolithic_cruiser_pitch_alike), with the elevon trims 0.060 deg
+    apart: 5 % and 2 % hold that, and the elastic elevons' 10 % would fail them."""
+    (_, mono), (_, part) = (short_runs["monolithic_flexible"],
+                            short_runs["partitioned_rigid_surfaces"])
+    np.testing.assert_allclose(part["time"], mono["time"])
+    k0 = np.flatnonzero(_pre_step(mono))[-1]
+    dq_m = mono["body.omega_b[2]"][-1] - mono["body.omega_b[2]"][k0]
+    dq_p = part["body.omega_b[2]"][-1] - part["body.omega_b[2]"][k0]
+    assert abs(dq_p - dq_m) < 0.05 * dq_m, (dq_p, dq_m)
+    response = {k: v["body.euler[2]"] - v["body.euler[2]"][0] for k, v in (("m", mono),
+                                                                            ("p", part))}
+    rmse_response = np.degrees(np.sqrt(np.mean((response["p"] - response["m"]) ** 2)))
+    assert rmse_response < 0.02 * np.degrees(np.ptp(mono["body.euler[2]"])), rmse_response
+    r = pitch_rmse(mono, part)
+    assert r["q_deg_s"] < 0.02 * np.degrees(np.max(np.abs(mono["body.omega_b[2]"]))), r
