@@ -263,8 +263,9 @@ SPECS: dict[str, FmuSpec] = {
                         "shield, Min-K insulation, Ti-834 skins and web core; Klock 2017, "
                         "sections 5.1.2, 6.1.3) trained at 10 km on steady flights at Mach 3 to "
                         "10 from the uniform 293.15 K (its coordinates about it), "
-                        "SVD-regression property ROM; the 21 HeatCruiserElevon station fluxes "
-                        "in, wall, probe and extreme temperatures out "
+                        "SVD-regression property ROM; the 33 HeatCruiserElevon wall-patch "
+                        "fluxes (its 21 stations, each leading edge split by the layers its "
+                        "end face crosses) in, wall, probe and extreme temperatures out "
                         "(builders/thermal_vehicle/elevon.py).",
             make_resources=thermal_rom_elevon, stop_time=150.0, step_size=0.1,
             example_inputs={"q[1]": 1.0e6, "q[2]": 2.0e5, "q[5]": 1.0e5}),

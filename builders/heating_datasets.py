@@ -31,6 +31,17 @@ CHOICES = {
                                           "uniform 238 K"),
     "wall_temperature_cruiser": (293.0, "K", "seed 6.1.3: the control surface starts from a "
                                              "uniform 293 K reference state"),
+    "wall_patches_cruiser_elevon": (
+        ("side", "shield", "insulation_outer", "insulation_inner", "structure"), "-",
+        "chosen: each leading-edge station's wall split into the parts of the elevon's FE "
+        "model it heats (thermal_vehicle/elevon_mesh.py: the top and bottom faces beside the "
+        "leading edge, and across the end face the Rene 41 shields, the outer and inner "
+        "halves of the Min-K, the Ti-834 skins with the web core), each at its own wall "
+        "temperature: one wall temperature for the whole end face (the station mean) heats "
+        "the thin shields to radiative equilibrium within seconds and starves the titanium, "
+        "whose own wall is 600-1300 K cooler (tests/benchmarks/elevon_heated_layers.py: the "
+        "FE driven so gives 415 K on the leading-edge Ti at Mach 6, 50 s, where each face "
+        "at its own temperature gives 1510 K)"),
 }
 
 #: the heating FMUs' components: heating dataset name -> aero dataset it shares the stations of
@@ -48,11 +59,29 @@ def component_stations(aero_name: str) -> list:
     return [st for st in mesh.stations if np.setdiff1d(st.triangles, buried).size]
 
 
+def wall_patches(name: str, station_names, station_kind) -> tuple[list, np.ndarray] | None:
+    """(names, station index) of the heating FMU's wall patches of component ``name``: its
+    leading-edge stations split into the parts of CHOICES ``wall_patches_<name>`` (named
+    ``<station>:<part>``), every other station one patch of its own name; None where the
+    component has no such choice (one patch per station)."""
+    choice = CHOICES.get(f"wall_patches_{name}")
+    if choice is None:
+        return None
+    names, station = [], []
+    for s, (st, kind) in enumerate(zip(station_names, station_kind)):
+        parts = choice[0] if kind == "leading_edge" else (None,)
+        names += [str(st) if p is None else f"{st}:{p}" for p in parts]
+        station += [s] * len(parts)
+    return names, np.array(station, dtype=np.int64)
+
+
 def heating_dataset(name: str) -> HeatingDataset:
-    """The :class:`HeatingDataset` of component ``name`` (a key of :data:`COMPONENTS`)."""
+    """The :class:`HeatingDataset` of component ``name`` (a key of :data:`COMPONENTS`), with
+    its wall patches (:func:`wall_patches`) where it has them."""
     ds = DATASETS[COMPONENTS[name]]
     stations = component_stations(COMPONENTS[name])
     n = len(stations)
+    patches = wall_patches(name, [st.name for st in stations], [st.kind for st in stations])
     return HeatingDataset(
         name=name, vehicle=ds.vehicle,
         station_names=np.array([st.name for st in stations], dtype="U64"),
@@ -61,7 +90,9 @@ def heating_dataset(name: str) -> HeatingDataset:
         station_radius=np.array([st.radius for st in stations]),
         station_sweep=np.array([st.sweep for st in stations]),
         station_emissivity=np.full(n, CHOICES[f"emissivity_{ds.vehicle}"][0]),
-        wall_temperature=np.full(n, CHOICES[f"wall_temperature_{ds.vehicle}"][0]))
+        wall_temperature=np.full(n, CHOICES[f"wall_temperature_{ds.vehicle}"][0]),
+        patch_names=None if patches is None else np.array(patches[0], dtype="U64"),
+        patch_station=None if patches is None else patches[1])
 
 
 def resource_maker(name: str) -> Callable[[Path], None]:

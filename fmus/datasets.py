@@ -397,7 +397,13 @@ class HeatingDataset(Dataset):
     its kind (``stagnation``, ``leading_edge`` or ``surface``, :mod:`..physics.heating`),
     boundary-layer running length (m), nose or leading-edge radius (m, 0 where unused),
     leading-edge sweep (rad), wall emissivity and the wall temperature the FMU starts from (K,
-    the start value of its ``T_w[i]`` inputs)."""
+    the start value of its ``T_w[i]`` inputs).
+
+    Optional wall patches (W): where one station's wall spans parts at very different
+    temperatures (a leading edge across a layered skin), ``patch_names`` and ``patch_station``
+    (the station whose edge conditions and geometry each patch takes) make the FMU's wall
+    temperatures ``T_w[j]`` and its fluxes per patch instead of per station; its edge inputs
+    stay per station. Absent: one patch per station."""
 
     FILE: ClassVar[str] = "heating.npz"
 
@@ -410,6 +416,15 @@ class HeatingDataset(Dataset):
     station_sweep: np.ndarray = key("N")
     station_emissivity: np.ndarray = key("N")
     wall_temperature: np.ndarray = key("N")
+    patch_names: np.ndarray | None = key("W", kind="U", optional=True)
+    patch_station: np.ndarray | None = key("W", kind="i", optional=True, index="N")
+
+    def patches(self) -> tuple[list, np.ndarray]:
+        """(names, station index) of the wall patches: the stations themselves when the
+        dataset has none."""
+        if self.patch_station is None:
+            return [str(s) for s in self.station_names], np.arange(len(self.station_names))
+        return [str(s) for s in self.patch_names], np.asarray(self.patch_station, np.intp)
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)

@@ -23,8 +23,15 @@ Chain (every value chosen in :data:`CHOICES`):
 4. property ROMs of C_r, K_r, g_r (SVD regression and least squares on Latin-hypercube samples
    of the snapshots' coordinate box widened by a margin, selected on held-out points,
    :func:`..thermal_rom.chain.select_property_rom`); the FMU carries the best SVD regression;
-5. the dataset: the 21 HeatCruiserElevon stations (same names and order), probes, the four
-   materials, ``a_init`` = 0 (the uniform 293.15 K).
+5. the dataset: the 33 HeatCruiserElevon wall patches (same names and order: the 21 stations,
+   the three leading-edge ones split by the parts of the skin system their end face crosses,
+   :func:`.elevon_mesh.face_patches`), probes, the four materials, ``a_init`` = 0 (the uniform
+   293.15 K). The FE runs heat every wetted face at its own temperature; the ROM, as the
+   co-simulation drives it, one flux per patch at the patch's mean wall temperature. With one
+   per station (the 21 until this session) the leading-edge end face, which spans shield,
+   Min-K and titanium, took the flux of its mean temperature, set by the shields in radiative
+   equilibrium: its Ti got 547 K where the FE gives 1477 K at Mach 6, 50 s
+   (tests/benchmarks/elevon_heated_layers.py ``--rom-causes``).
 
 The heating law (:mod:`hsv_cosim.fmus.physics.heating_stagnation`) has no dissociation and
 refuses stagnation temperatures above 6000 K: at 10 km that is Mach 11.3, above the top of the
@@ -44,7 +51,7 @@ from ..thermal_rom.galerkin import GalerkinProjection
 from ..thermal_rom.rom_dataset import RomOutputs, write_rom_dataset
 from . import flight
 from .elevon_mesh import CHOICES as MESH_CHOICES, COMPONENT, CORE, INSULATION, SHIELD, SKIN, \
-    WETTED, elevon_mesh, skin_levels
+    WETTED, elevon_mesh, face_patches, skin_levels
 
 #: name -> (value, unit, why)
 CHOICES = {
@@ -151,22 +158,24 @@ def probes() -> dict:
 
 
 def outputs() -> RomOutputs:
-    """Stations (the HeatCruiserElevon stations), probes and material groups."""
+    """Wall patches (the HeatCruiserElevon wall patches, :func:`.elevon_mesh.face_patches`),
+    probes and material groups."""
     em = elevon_mesh()
     names = [None] * 4
     names[SHIELD] = f"heat shield ({mt.RENE41_THERMAL.name})"
     names[INSULATION] = f"insulation ({mt.MINK_THERMAL.name})"
     names[SKIN] = f"structural skins ({mt.TI834_THERMAL.name})"
     names[CORE] = "spar and stiffener web core (Ti-834, smeared)"
-    return chain.wall_outputs(em.mesh, em.wetted, em.face_station,
-                              flight.station_names(COMPONENT), probes(), names)
+    face_patch, patch_names, _ = face_patches(em)
+    return chain.wall_outputs(em.mesh, em.wetted, face_patch, patch_names, probes(), names)
 
 
 def rom_run(mach: float, times, model=None) -> np.ndarray:
     """The ROM's nodal temperatures (k, nodes) at ``times`` flown at ``mach`` from 293.15 K,
-    the heating in the loop at the ROM's own station wall temperatures, held over coupling
-    steps of at most CHOICES ``coupling_step`` (as a master stepping the heating and thermal
-    ROM FMUs; :func:`..thermal_rom.chain.heated_rom_run`), with property ROM ``model``
+    the heating in the loop at the ROM's own wall-patch temperatures (each patch heated with
+    its station's edge conditions, as the heating FMU), held over coupling steps of at most
+    CHOICES ``coupling_step`` (as a master stepping the heating and thermal ROM FMUs;
+    :func:`..thermal_rom.chain.heated_rom_run`), with property ROM ``model``
     (default: the FMU's; ``"exact"``: the Galerkin projection itself)."""
     from hsv_cosim.fmus.physics import thermal_rom as tr
     g = projection()
@@ -177,7 +186,8 @@ def rom_run(mach: float, times, model=None) -> np.ndarray:
     times = np.asarray(times, float)
     h = CHOICES["coupling_step"][0]
     grid = np.unique(np.r_[np.arange(0.0, times[-1], h), times])
-    law = flight.StationFlux(COMPONENT, history(mach, times[-1]))
+    patch_station = face_patches(elevon_mesh())[2]
+    law = flight.StationFlux(COMPONENT, history(mach, times[-1]), patch_station)
     a = chain.heated_rom_run(basis(), props, outputs(), law, np.zeros(basis().n_modes), grid,
                              CHOICES["max_substep"][0])
     return basis().reconstruct(a[np.searchsorted(grid, times)].T).T

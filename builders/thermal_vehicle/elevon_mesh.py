@@ -13,7 +13,9 @@ material of the titanium's conductivity and heat capacity times their volume fra
 in-plane more than the real webs (isotropic smearing; the skins dominate in-plane conduction
 anyway). Stations: the AeroCruiserElevon / HeatCruiserElevon stations (top, bottom, leading
 edge; the root, tip and trailing-edge end faces adiabatic). The leading-edge end face takes
-the leading-edge stations' heat over the whole column (CHOICES ``leading_edge``).
+the leading-edge stations' heat over the whole column (CHOICES ``leading_edge``); across it the
+heating FMU's wall patches (:func:`face_patches`) give each part of the skin system its own
+wall temperature.
 """
 from __future__ import annotations
 
@@ -22,6 +24,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..structures import materials as mt, plate
+from . import flight
 from .surface_mesh import WETTED, SurfaceMesh, surface_mesh
 
 COMPONENT = "cruiser_elevon"
@@ -128,6 +131,41 @@ def skin_levels() -> tuple[np.ndarray, np.ndarray]:
     return bottom, top
 
 
+def end_face_part(level) -> np.ndarray:
+    """The wall-patch part (heating_datasets CHOICES ``wall_patches_cruiser_elevon``) of an
+    end face whose lower node level is ``level`` (bottom first): the cell layer counted from
+    the nearer outer surface is a shield (``shield``), the outer or inner half of the Min-K
+    (``insulation_outer``, ``insulation_inner``), or a skin or web-core layer (``structure``)."""
+    n_sh, n_in, n_sk, n_co = CHOICES["layers"][0]
+    n_cells = 2 * (n_sh + n_in + n_sk + n_co)
+    level = np.asarray(level, int)
+    out_in = np.minimum(level, n_cells - 1 - level)         # cell layers from the outside
+    ins = out_in - n_sh                                      # index inside the Min-K
+    return np.where(out_in < n_sh, "shield",
+                    np.where(out_in >= n_sh + n_in, "structure",
+                             np.where(2 * ins < n_in, "insulation_outer", "insulation_inner")))
+
+
+def face_patches(m: SurfaceMesh) -> tuple[np.ndarray, list, np.ndarray]:
+    """``(face_patch (f,), patch names, patch_station)``: the heating FMU's wall patch
+    (:func:`hsv_cosim.builders.heating_datasets.wall_patches`) of every wetted face of ``m``:
+    a leading-edge station's top and bottom faces its ``side`` patch, its end faces the part of
+    their cell layer (:func:`end_face_part`); a face of any other station that station's one
+    patch."""
+    names, station = flight.heating_dataset(COMPONENT).patches()
+    index = {n: j for j, n in enumerate(names)}
+    st_names = flight.station_names(COMPONENT)
+    level = np.empty(m.mesh.n_nodes, int)
+    level[m.columns] = np.arange(m.columns.shape[1])[None, :]
+    part = np.where(m.face_kind == "le", end_face_part(level[m.wetted].min(axis=1)), "side")
+    face_patch = np.array([index.get(f"{st_names[s]}:{p}", index.get(st_names[s], -1))
+                           for s, p in zip(m.face_station, part)])
+    if np.any(face_patch < 0) or np.any(station[face_patch] != m.face_station):
+        raise RuntimeError("the elevon's wetted faces do not map onto the heating FMU's wall "
+                           "patches")
+    return face_patch, names, station
+
+
 @lru_cache(maxsize=1)
 def elevon_mesh() -> SurfaceMesh:
     """The elevon's thermal mesh (:data:`CHOICES`), cached in the process."""
@@ -143,4 +181,4 @@ def elevon_mesh() -> SurfaceMesh:
 
 
 __all__ = ["COMPONENT", "CHOICES", "CORE", "INSULATION", "SHIELD", "SKIN", "SURFACE", "WETTED",
-           "core_material", "elevon_mesh", "skin_levels"]
+           "core_material", "elevon_mesh", "end_face_part", "face_patches", "skin_levels"]

@@ -7,7 +7,9 @@ component's aero dataset: the inputs ``p_e[i]``, ``T_e[i]``, ``M_e[i]``, ``V_e[i
 names of the aero FMU's outputs and connect to them one to one; ``T_w[i]`` are the wall
 temperatures (from a thermal ROM; their start values are the dataset's, so the FMU runs
 standalone); ``p_inf``, ``T_inf``, ``V_inf`` are the freestream (the 6-DOF body's ``p_inf``,
-``T_inf``, ``V``) for the stagnation point and the leading edges.
+``T_inf``, ``V``) for the stagnation point and the leading edges. A dataset with wall patches
+(:class:`..datasets.HeatingDataset`) makes ``T_w[j]`` and the outputs per patch, each patch
+heated with its station's edge conditions and geometry at its own wall temperature.
 
 All outputs are algebraic in the inputs (computed when read after the inputs changed, not in
 ``doStep``); each declares the inputs it depends on.
@@ -38,15 +40,24 @@ class HeatingStations(HsvSlave):
         super().__init__(**kwargs)
         st = self.static
         data = self.load_dataset(HeatingDataset)
+        if (data.patch_names is None) != (data.patch_station is None):
+            raise FmuInputError(f"dataset {HeatingDataset.FILE}: patch_names and "
+                                "patch_station come together")
+        wall, st.patch_station = data.patches()
+        ps = st.patch_station
         try:
-            st.stations = ht.check_stations(ht.Stations(
-                data.station_kind, data.station_running_length, data.station_radius,
-                data.station_sweep, data.station_emissivity))
+            st.stations = ht.check_stations(ht.Stations(*(
+                np.asarray(v)[ps] for v in (data.station_kind, data.station_running_length,
+                                            data.station_radius, data.station_sweep,
+                                            data.station_emissivity))))
         except ValueError as e:
             raise FmuInputError(f"dataset {HeatingDataset.FILE}: {e}") from None
         names = [str(s) for s in data.station_names]
-        n = len(names)
-        kind = st.stations.kind
+        n, n_wall = len(names), len(wall)
+        kind = st.stations.kind                     # per wall patch
+        where = [f"heating station {names[ps[j]]}"
+                 + ("" if wall[j] == names[ps[j]] else f" (wall patch {wall[j]})")
+                 for j in range(n_wall)]
         st.stag = np.flatnonzero(kind == ht.STAGNATION)
         real = self.real
         # --- parameters
@@ -79,8 +90,10 @@ class HeatingStations(HsvSlave):
                                start=_MACH0, min=0.0, max=MACH_MAX, **edge)
         self.k_V = per_station("V_e", unit="m/s", what="Edge velocity (the aero FMU's V_e)",
                                start=_V0, min=0.0, max=V_MAX, **edge)
-        self.k_Tw = per_station("T_w", unit="K", what="Wall temperature", min=T_MIN, max=T_MAX,
-                                start=data.wall_temperature, **edge)
+        self.k_Tw = np.array([real(f"T_w[{j + 1}]", "input",
+                                   float(data.wall_temperature[ps[j]]), unit="K",
+                                   description=f"Wall temperature at {where[j]}", min=T_MIN,
+                                   max=T_MAX) for j in range(n_wall)], dtype=np.intp)
         self.k_pinf = real("p_inf", "input", _P0, unit="Pa", min=0.0,
                            description="Freestream static pressure (the 6-DOF body's p_inf)")
         self.k_Tinf = real("T_inf", "input", _T0, unit="K", min=T_MIN, max=T_MAX,
@@ -92,9 +105,9 @@ class HeatingStations(HsvSlave):
         free = [nm[k] for k in (self.k_pinf, self.k_Tinf, self.k_Vinf)]
 
         def deps(i, radiation):
-            own = [nm[k[i]] for k in (self.k_Tw,)]
+            own = [nm[self.k_Tw[i]]]
             if kind[i] != ht.STAGNATION:
-                own = [nm[k[i]] for k in (self.k_p, self.k_T, self.k_M, self.k_V)] + own
+                own = [nm[k[ps[i]]] for k in (self.k_p, self.k_T, self.k_M, self.k_V)] + own
             if kind[i] != ht.SURFACE:
                 own += free
             elif radiation:
@@ -105,8 +118,8 @@ class HeatingStations(HsvSlave):
             return np.array([real(
                 f"{quantity}[{i + 1}]", "output", unit=unit,
                 depends_on=[] if state and kind[i] != ht.SURFACE else deps(i, radiation),
-                description=f"{what} at heating station {names[i]} ({kind[i]})")
-                for i in range(n)], dtype=np.intp)
+                description=f"{what} at {where[i]} ({kind[i]})")
+                for i in range(n_wall)], dtype=np.intp)
 
         self.o_qw = out("q_w", "W/m2", "Net heat flux into the wall (convection minus radiation "
                                        "eps sigma (T_w^4 - T_inf^4))", radiation=True)
@@ -122,8 +135,8 @@ class HeatingStations(HsvSlave):
             self.o_qstag = real(
                 "q_stag", "output", unit="W/m2", depends_on=free + [nm[self.k_Tw[st.stag[0]]]],
                 description=f"Fay-Riddell stagnation-point convective heat flux at station "
-                            f"{names[st.stag[0]]} (nose radius "
-                            f"{float(data.station_radius[st.stag[0]]):.4g} m)")
+                            f"{names[ps[st.stag[0]]]} (nose radius "
+                            f"{float(st.stations.radius[st.stag[0]]):.4g} m)")
         self.freeze_interface()
 
     # ---------------------------------------------------------------- FMI
@@ -150,9 +163,10 @@ class HeatingStations(HsvSlave):
         free = (float(r[self.k_pinf]), float(r[self.k_Tinf]), float(r[self.k_Vinf]),
                 bool(self.b[self.k_equilibrium]))
         try:
+            ps = self.static.patch_station
             h = ht.station_heating(
-                self.static.stations, r[self.k_p], r[self.k_T], r[self.k_M], r[self.k_V],
-                r[self.k_Tw], p_inf=free[0], T_inf=free[1], V_inf=free[2],
+                self.static.stations, r[self.k_p][ps], r[self.k_T][ps], r[self.k_M][ps],
+                r[self.k_V][ps], r[self.k_Tw], p_inf=free[0], T_inf=free[1], V_inf=free[2],
                 transition=float(r[self.k_transition]), equilibrium=free[3],
                 lewis=float(r[self.k_lewis]), shock=self._shock(free))
         except ValueError as e:

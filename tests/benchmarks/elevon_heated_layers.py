@@ -25,6 +25,12 @@
    problem on the pivot's determinate support (as the product).
 3. ``--rom-csv``: the ThermalCruiserElevon FMU's temperatures (a run of cruiser_elevon_heating
    at Mach 6) against the FE's, and the product's reading on either.
+4. ``--rom-causes``: why the ROM under-heated the leading edge's titanium (below): the FE and
+   the ROM (exact Galerkin projection), each on 0.1 s steps with the heating held over a step
+   at the step start's wall temperatures as a master holds the heating FMU's fluxes, under
+   three readings of the wall temperature the heating sees: every face its own (the FE's
+   training runs), one per heating station (the ROM until this session), one per wall patch
+   of the heating FMU (the product now).
 
 Measured (defaults, 4 min on one core; ``--rom-csv`` of `hsv run cruiser_elevon_heating
 --fmu-dir /tmp/x`, 14 s):
@@ -34,14 +40,51 @@ Measured (defaults, 4 min on one core; ``--rom-csv`` of `hsv run cruiser_elevon_
   150 s. The 10 mm Min-K (time constant (rho c t)_skin t_ins / k_ins ~ 1000 s and more with the
   webs) keeps the structure cold for the whole 150 s.
 * the FE's leading-edge column (its whole end face heated, elevon_mesh CHOICES leading_edge) is
-  hot through: Ti skin 1477 K at 50 s at Mach 6, and the POD basis represents that state
-  within 15 K, but the ROM (the FMU, or the exact Galerkin projection alike: 550 K) gives
-  547 K there, and its shield 1785 K against the FE's 1532. Likely cause (not tested): the FE
-  takes each face's flux at that face's temperature, the ROM one flux per station at the
-  station's area-weighted mean wall temperature (chain.wall_outputs) spread over all its
-  faces, so the cool Ti end faces of the column get the mean's (smaller) flux. With the FE's temperatures the product's own reading loses
-  19 % of its margin in 150 s (5.148 -> 4.184); with the ROM's its torsional k_22 falls 4.2 %
-  (7960 -> 7622 1/s^2) instead of 8.3 %.
+  hot through: Ti skin 1477 K at 50 s at Mach 6 (the top skin at mid-span). Until this
+  session the ROM (the FMU, or the exact Galerkin projection alike: 550 K) gave 547 K there,
+  and its shield 1785 K against the FE's 1532. The cause, measured (``--rom-causes``, 14 min
+  on a loaded core; the leading edge at mid-span, top side, Mach 6, 50 s, shield | Ti K):
+
+      FE training run (graded steps), per face          1531.8  1481.4
+      FE, 0.1 s held, per face                          1532.6  1509.8
+        its projection on the POD basis                 1531.3  1506.2
+      FE, 0.1 s held, station mean                      1781.3   415.4
+      FE, 0.1 s held, patch mean                        1620.7  1479.0
+      ROM (exact Galerkin), 0.1 s held, station         1782.5   549.9
+      ROM (exact Galerkin), 0.1 s held, patch           1534.6  1525.1
+      ROM (exact Galerkin), 0.1 s held, face            1526.5  1508.5
+
+  The FE driven as the ROM was (one flux per heating station at the station's area-weighted
+  mean wall temperature, chain.wall_outputs) starves its own titanium as the ROM did (415 K),
+  and the ROM driven face by face follows the FE's per-face run within 8 K; the POD basis
+  holds that state within 4 K. So neither the basis nor the Galerkin projection of the
+  boundary terms: the one wall temperature per station. The leading-edge stations' walls
+  span the column's end face, across the 1 mm Rene 41 shields, the Min-K and the Ti skins
+  and web core, and the top and bottom faces beside it: the thin shields reach radiative
+  equilibrium within seconds, the station's mean follows them, and the (near zero) net flux of
+  that mean reaches the Ti end faces too, whose own wall is 600-1300 K cooler in the FE and
+  would take a large convective flux (the per-face FE's spread across one leading-edge
+  station: 321-1016 K at 0.5 s, 540-1882 K at 4.6 s, 1381-1728 K at 50 s; across any other
+  station at most 250 K). The mend (the product now): the heating FMU's wall patches
+  (heating_datasets CHOICES ``wall_patches_cruiser_elevon``; HeatCruiserElevon and
+  ThermalCruiserElevon on 33 patches: each leading-edge station split into its side faces,
+  shields, outer and inner Min-K, and Ti skin with web core), each heated at its own mean wall
+  temperature with its station's edge conditions (the FE heated so: Ti within 31 K of its
+  per-face run, its shield 88 K hotter; the ROM so: Ti 15 K, shield 2 K off the per-face FE);
+  the POD basis and property ROMs are unchanged (the FE training runs are). The FMU's ROM
+  against the FE (``--rom-csv``, Mach 6, LE | mid-chord, ROM|FE): Ti skin 1526.9|1476.9 at
+  50 s, 1609.1|1576.7 at 150 s (the FE on 0.1 s steps gives 1510 at 50 s: part of the
+  difference is the FE training run's own graded steps); shield 1539.2|1531.5,
+  1591.8|1553.4; mid-chord skin 297.9|294.3, 303.2|301.8.
+  The product's reading at Mach 6 (k_11, k_22 in 1/s^2, the growth at Mach 4.5 in 1/s),
+  ROM | FE: 150 s 2344.3, 7263.7, +6.66 | 2346.4, 7298.5, +6.26 (the 21-station ROM: k_22
+  7622, -4.2 % where the FE's falls 8.3 %; now 8.7 %).
+  With the FE's temperatures the product's own reading loses 19 % of its margin in 150 s in
+  the piston-theory estimate (5.148 -> 4.184); the FMU pair with the mended ROM (`hsv
+  heated-flutter cruiser_elevon_flutter --times 0 50 100 150`) loses 10.6 %: 5.1247, 4.6813,
+  4.6165, 4.5802 (before: 5.125, 5.167 at 50 s, 5.060 at 150 s, 1.3 %). The estimate's
+  piston aerodynamics (scaled to the pair's cold boundary) is not the pair's, so the 19 % is a
+  reference, not a prediction of the pair.
 * flutter Mach number at 0/10/25/50/100/150 s: ours 5.148/4.617/4.554/4.408/4.231/4.184;
   layered 5.148/4.642/4.587/4.556/4.516/4.378; shield 15.119/7.091/6.776/6.300/6.210/6.172
   (59 % lost); shield with E(T) only (no K_sigma): 15.119 and no crossing below Mach 10 (the
@@ -355,13 +398,101 @@ def rom_check(csv, times, mach=6.0):
     return T_rom, T_fe
 
 
+# ----------------------------------------------------------------------------------------------
+# why the ROM under-heated the leading edge (--rom-causes)
+# ----------------------------------------------------------------------------------------------
+def wall_groups(kind):
+    """``(group of every wetted face, station of every group)`` of one reading of the wall
+    temperature the heating sees: ``face`` every face its own (the FE's), ``station`` one per
+    heating station (the 21-station ROM's), ``patch`` the heating FMU's wall patches (the
+    product's, :func:`.elevon_mesh.face_patches`)."""
+    from hsv_cosim.builders.thermal_vehicle.elevon_mesh import face_patches
+    em = elevon_mesh()
+    if kind == "face":
+        return np.arange(len(em.wetted)), em.face_station
+    if kind == "station":
+        return em.face_station, np.arange(em.n_stations)
+    face_patch, _, station = face_patches(em)
+    return face_patch, station
+
+
+def group_outputs(groups):
+    """:class:`RomOutputs` with one wall per group of wetted faces (area-weighted mean wall
+    temperature, unit-flux load), as :func:`..thermal_rom.chain.wall_outputs`."""
+    from hsv_cosim.builders.thermal_rom.chain import wall_outputs
+    em = elevon_mesh()
+    n = int(groups.max()) + 1
+    return wall_outputs(em.mesh, em.wetted, groups, [str(g) for g in range(n)], {}, [])
+
+
+def fe_held(mach, end, kind, h=0.1):
+    """The FE model (lumped, backward Euler) on steps of ``h`` with the heating held over each
+    step at the step start's wall temperatures of ``kind`` (:func:`wall_groups`), as a master
+    holds the heating FMU's fluxes over a window: the FE driven as the ROM is, on the same
+    mesh. Returns the nodal temperatures at ``end``."""
+    from hsv_cosim.builders.thermal import Flux, solve_transient
+    em = elevon_mesh()
+    groups, station = wall_groups(kind)
+    W = group_outputs(groups).station_weights
+    law = flight.StationFlux(elevon.COMPONENT, elevon.history(mach, end), station)
+    T = np.full(em.mesh.n_nodes, elevon.CHOICES["T0"][0])
+    grid = np.linspace(0.0, end, int(round(end / h)) + 1)
+    for t0, t1 in zip(grid[:-1], grid[1:]):
+        q = law(0.5 * (t0 + t1), W @ T)[groups]
+        T = solve_transient(em.mesh, T, [t1], [Flux(elevon.WETTED, q)], scheme="be", t0=t0,
+                            newton="modified", lumped=True)[1][0]
+    return T
+
+
+def rom_held(mach, end, kind, h=0.1):
+    """The ROM (the exact Galerkin projection, no property ROM) driven as the co-simulation
+    drives it (:func:`..thermal_rom.chain.heated_rom_run`) with the walls of ``kind``."""
+    from hsv_cosim.builders.thermal_rom.chain import heated_rom_run
+    groups, station = wall_groups(kind)
+    law = flight.StationFlux(elevon.COMPONENT, elevon.history(mach, end), station)
+    b = elevon.basis()
+    grid = np.linspace(0.0, end, int(round(end / h)) + 1)
+    a = heated_rom_run(b, elevon.projection().properties, group_outputs(groups), law,
+                       np.zeros(b.n_modes), grid, elevon.CHOICES["max_substep"][0])
+    return b.reconstruct(a[-1])
+
+
+def rom_causes(mach=6.0, end=50.0):
+    """The leading edge's shield and Ti at mid-span after ``end`` s at ``mach`` under every
+    combination of model (FE, ROM) and wall reading (module docstring, item 3)."""
+    em = elevon_mesh()
+    xi, eta = np.asarray(em.plate.info["xi_eta"]).T
+    node = int(np.argmin(xi ** 2 + (eta - 0.5) ** 2))
+    b = elevon.basis()
+
+    def show(name, T):
+        lay = layer_temperatures(T)
+        print(f"{name:44s} {lay['shield_t'][node]:8.1f} {lay['skin_t'][node]:8.1f}", flush=True)
+    print(f"\nleading edge, mid-span, top side, Mach {mach:g}, {end:g} s (K)")
+    print(f"{'model, wall temperature of the heating':44s} {'shield':>8s} {'Ti skin':>8s}")
+    _, T = elevon.fe_run(mach, elevon.snapshot_times(end))
+    show("FE training run (graded steps), per face", T[-1])
+    T_face = fe_held(mach, end, "face")
+    show("FE, 0.1 s held, per face", T_face)
+    show("  its projection on the POD basis", b.reconstruct(b.project(T_face)))
+    for kind in ("station", "patch"):
+        show(f"FE, 0.1 s held, {kind} mean", fe_held(mach, end, kind))
+    for kind in ("station", "patch", "face"):
+        show(f"ROM (exact Galerkin), 0.1 s held, {kind}", rom_held(mach, end, kind))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--mach", type=float, nargs="+", default=[3, 3.5, 4, 4.5, 5, 5.5, 6, 7, 8, 10])
     ap.add_argument("--times", type=float, nargs="+", default=[0, 10, 25, 50, 100, 150])
     ap.add_argument("--report-mach", type=float, nargs="*", default=[3.5, 5.125, 8.0])
     ap.add_argument("--rom-csv", help="results of `hsv run cruiser_elevon_heating` (Mach 6)")
+    ap.add_argument("--rom-causes", action="store_true",
+                    help="only the leading edge under each model and wall reading (item 3)")
     args = ap.parse_args(argv)
+    if args.rom_causes:
+        rom_causes()
+        return
     times = np.asarray(args.times)
     if args.rom_csv:
         T_rom, T_fe = rom_check(args.rom_csv, times)

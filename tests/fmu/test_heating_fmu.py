@@ -43,9 +43,31 @@ def _stations(md, vector: str) -> list[str]:
 
 @pytest.mark.parametrize("aero, heat", PAIRS)
 def test_stations_are_the_aero_fmus_stations_in_order(built, aero, heat):
+    """The edge inputs are the aero FMU's stations one to one; the wall temperatures and fluxes
+    are too, or (HeatCruiserElevon) its wall patches, which follow the stations in order, a
+    station's patches together."""
+    from itertools import groupby
     md_a, md_h = (read_model_description(str(built[n]), validate=False) for n in (aero, heat))
     names = _stations(md_a, "p_e")
-    assert names and _stations(md_h, "p_e") == names == _stations(md_h, "q_w")
+    walls = _stations(md_h, "q_w")
+    assert names and _stations(md_h, "p_e") == names == [k for k, _ in groupby(walls)]
+    assert _stations(md_h, "T_w") == walls
+    assert (len(walls) > len(names)) == (heat == "HeatCruiserElevon")
+
+
+def test_cruiser_elevon_wall_patches_split_the_leading_edges_only():
+    """HeatCruiserElevon's 33 wall patches: each of its 3 leading-edge stations in the 5 parts
+    of heating_datasets CHOICES wall_patches_cruiser_elevon, every other station one patch of
+    its own name; the other heating datasets have none (one patch per station)."""
+    ds = hd.heating_dataset("cruiser_elevon")
+    names, station = ds.patches()
+    parts = hd.CHOICES["wall_patches_cruiser_elevon"][0]
+    le = np.flatnonzero(ds.station_kind == "leading_edge")
+    assert len(le) == 3 and len(names) == len(ds.station_names) + len(le) * (len(parts) - 1)
+    for j, (n, s) in enumerate(zip(names, station)):
+        st = str(ds.station_names[s])
+        assert n == (f"{st}:{parts[list(station[:j]).count(s)]}" if s in le else st)
+    assert hd.heating_dataset("cruiser_body").patch_station is None
 
 
 def test_ic3x_heating_datasets_hold_the_geometry_of_their_stations():
@@ -88,32 +110,37 @@ def _dataset(inst: Instance) -> HeatingDataset:
 
 @pytest.mark.parametrize("name, transition, equilibrium",
                          [("HeatIc3xBody", 0.0, True), ("HeatIc3xBody", 150.0, False),
-                          ("HeatIc3xFin", 150.0, True)])
+                          ("HeatIc3xFin", 150.0, True), ("HeatCruiserElevon", 0.0, True)])
 def test_standalone_outputs_equal_the_physics_function(built, name, transition, equilibrium):
-    """Random edge conditions and wall temperatures at every station through FMI: every output
-    equals :func:`station_heating` on the FMU's own dataset, bit for bit."""
+    """Random edge conditions at every station and wall temperatures at every wall patch
+    through FMI: every output equals :func:`station_heating` on the FMU's own dataset, each
+    patch with its station's edge conditions and geometry (HeatCruiserElevon's 33 patches on 21
+    stations; the others one per station), bit for bit."""
     rng = np.random.default_rng(3)
     with Instance(built[name], "heat") as inst:
         inst.initialize({"transition": transition, "equilibrium": equilibrium})
         data = _dataset(inst)
         n = len(data.station_names)
+        _, ps = data.patches()
         T_e = rng.uniform(250.0, 900.0, n)
         M_e = rng.uniform(0.5, 6.0, n)
         edge = {"p_e": rng.uniform(500.0, 3e4, n), "T_e": T_e, "M_e": M_e,
-                "V_e": M_e * np.sqrt(1.4 * 287.05 * T_e), "T_w": rng.uniform(240.0, 1500.0, n)}
+                "V_e": M_e * np.sqrt(1.4 * 287.05 * T_e)}
+        T_w = rng.uniform(240.0, 1500.0, len(ps))
         inst.set({f"{q}[{i + 1}]": v[i] for q, v in edge.items() for i in range(n)})
+        inst.set({f"T_w[{j + 1}]": T_w[j] for j in range(len(ps))})
         free = {"p_inf": ATM.p, "T_inf": ATM.T, "V_inf": V_CRUISE}
         inst.set(free)
         inst.step(1e-3)
-        st = ht.check_stations(ht.Stations(data.station_kind, data.station_running_length,
-                                           data.station_radius, data.station_sweep,
-                                           data.station_emissivity))
-        ref = ht.station_heating(st, *edge.values(), transition=transition,
-                                 equilibrium=equilibrium, **free)
+        st = ht.check_stations(ht.Stations(*(np.asarray(v)[ps] for v in (
+            data.station_kind, data.station_running_length, data.station_radius,
+            data.station_sweep, data.station_emissivity))))
+        ref = ht.station_heating(st, *(v[ps] for v in edge.values()), T_w,
+                                 transition=transition, equilibrium=equilibrium, **free)
         for q, got in [("q_w", ref.q_w), ("q_conv", ref.q_conv), ("T_aw", ref.T_aw),
                        ("bl_state", ref.state)]:
-            np.testing.assert_array_equal(inst.get([f"{q}[{i + 1}]" for i in range(n)]), got,
-                                          err_msg=q)
+            np.testing.assert_array_equal(inst.get([f"{q}[{i + 1}]" for i in range(len(ps))]),
+                                          got, err_msg=q)
         if "q_stag" in inst.vars:
             assert inst.get(["q_stag"])[0] == ref.q_stag
         if transition:  # the laminar and turbulent layers both occur

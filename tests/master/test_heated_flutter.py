@@ -10,11 +10,15 @@ cruiser_elevon_heating.toml (aero edge conditions, heating, thermal ROM).
   flutter test's tolerance: the fit's own error on a 0.5 s trace of a root this close to the
   axis). Measured (the transverse 15-mode basis): boundary Mach 5.1247; at 5.1 fitted
   +0.01280 against the eigenvalue's +0.01255, at 5.25 -0.04168 against -0.04181.
-* Heated: the flutter Mach number at 150 s in flow below the cold one (the cold analysis
-  above, shared by the module), each surface heated at its own Mach number from 293.15 K.
-  The margin does NOT shrink monotonically here (see the test): a weak claim, stated as such.
-  50 s in flow is not flown (its boundary, 5.1669 with this bracket as with the full sweep,
-  lies above the cold one).
+* Heated: the flutter Mach number at 150 s in flow 5-25 % below the cold one (the cold
+  analysis above, shared by the module), each surface heated at its own Mach number from
+  293.15 K. Measured with the ROM on the heating FMU's wall patches (`hsv heated-flutter
+  cruiser_elevon_flutter --times 0 50 100 150`): 5.1247, 4.6813, 4.6165, 4.5802 (10.6 % lost
+  at 150 s; the seed 78 %). With one wall temperature per heating station (until this session)
+  the ROM under-heated the leading edge's titanium (547 K against its FE model's 1477 K at
+  Mach 6, 50 s) and the surface lost 1.3 % (5.167 at 50 s, 5.060 at 150 s): the lower bound
+  is what tells the two apart. 50 and 100 s are not flown here (the times cost a heating run
+  per swept Mach number each).
 The sweeps are two-point brackets about the boundaries (measured with the full sweep of the
 scenario), refined to 0.5 % (Flutter.refine returns a value inside a bracket of linearised
 points of both signs that narrow: the growth rises steeply just below the crossing, -0.90 1/s
@@ -93,13 +97,16 @@ def test_cold_boundary_agrees_with_time_simulation(cold):
 def test_heated_boundary_after_150_s_in_flow_lies_below_the_cold_one(scenario, cold):
     hspec = dataclasses.replace(HeatedSpec.of(scenario, [150.0]), range=HEATED)
     (heated,) = analyse(scenario, spec_of(scenario), _fspec(*COLD), hspec, verify=False)
-    print(f"flutter Mach: cold {_onset(cold):.4f}, after 150 s in flow {heated.mach:.4f}")
-    # measured with these brackets: cold 5.1247, 150 s 5.0603 (50 s, not flown: 5.1669, the
-    # same as a sweep over 3-10). Not monotone: the boundary rises first (the seed's temporary
-    # stiffening), so only the end point is asserted: after 150 s in flow it lies below the
-    # cold one. (With the basis's former in-plane mode, whose linearised root sat at -0.0047
-    # 1/s, an earlier session's FMUs gave 4.053 at 50 s with this bracket; that basis's FMU
-    # pair of this session, linearised at 4.05 and 4.5 after 50 s, is stable there, its
-    # largest real part that mode's -0.0047.)
+    lost = 1.0 - heated.mach / _onset(cold)
+    print(f"flutter Mach: cold {_onset(cold):.4f}, after 150 s in flow {heated.mach:.4f} "
+          f"({100 * lost:.1f} % lost)")
+    # measured (the full sweep of the scenario, brackets as here): cold 5.1247, 150 s 4.5802,
+    # 10.6 % lost. Bounds: at least 5 %, which the former station-mean ROM (1.3 %) fails: the
+    # softening comes from the leading-edge column's titanium (the mid-chord skins stay within
+    # 10 K of 293 K behind the Min-K, tests/benchmarks/elevon_heated_layers.py), so this is
+    # what fails if the ROM starves that titanium again; at most 25 %: the product's reading
+    # on the FE model's own temperatures loses 19 % in the benchmark's piston-theory estimate
+    # (a different aerodynamic model, scaled to this cold boundary: an upper reference, not
+    # the FMU pair's value).
     assert np.isfinite(heated.mach)
-    assert heated.mach < _onset(cold)
+    assert 0.05 <= lost <= 0.25
