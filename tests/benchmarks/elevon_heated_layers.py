@@ -42,8 +42,9 @@ Measured (defaults, 4 min on one core; ``--rom-csv`` of `hsv run cruiser_elevon_
 * the FE's leading-edge column (its whole end face heated, elevon_mesh CHOICES leading_edge) is
   hot through: Ti skin 1477 K at 50 s at Mach 6 (the top skin at mid-span). Until this
   session the ROM (the FMU, or the exact Galerkin projection alike: 550 K) gave 547 K there,
-  and its shield 1785 K against the FE's 1532. The cause, measured (``--rom-causes``, 14 min
-  on a loaded core; the leading edge at mid-span, top side, Mach 6, 50 s, shield | Ti K):
+  and its shield 1785 K against the FE's 1532. The cause, measured (``--rom-causes``, 30 min
+  on the loaded 2-core machine; the leading edge at mid-span, top side, Mach 6, 50 s,
+  shield | Ti K):
 
       FE training run (graded steps), per face          1531.8  1481.4
       FE, 0.1 s held, per face                          1532.6  1509.8
