@@ -8,7 +8,9 @@ the same run, so that figures from two machines (or two loads of one) compare.
 
 ``--cpu`` times the breakdown and the total in the process's CPU seconds (all its threads)
 instead of wall seconds: on a loaded shared machine the wall figures grow with the load, the
-CPU figures much less (the before/after pairs of issue 13 are stated in them).
+CPU figures much less (the before/after pairs of issue 13 are stated in them). Its clock is a
+system call, 3-6 us here against 0.06 us for the wall clock: two per timed FMI call, about
+0.5 CPU s per simulated s of the doublet's 56 calls a window, counted in the FMU rows.
 ``--shift`` moves the fin doublet (0.5-0.9 s) into the first 0.3 s, compressed twice (steps at
 0.05, 0.15 and 0.25 s), so a short run covers the smooth phase and the doublet. ``--compare``
 prints, per recorded signal, the largest difference against a CSV of an earlier run over that
