@@ -14,7 +14,8 @@ cruiser_elevon_heating.toml (aero edge conditions, heating, thermal ROM).
   analysis above, shared by the module), each surface heated at its own Mach number from
   293.15 K. Measured with the ROM on the heating FMU's wall patches (`hsv heated-flutter
   cruiser_elevon_flutter --times 0 50 100 150`): 5.1247, 4.6813, 4.6165, 4.5802 (10.6 % lost
-  at 150 s; the seed 78 %). With one wall temperature per heating station (until this session)
+  at 150 s; the seed 78 %), and 4.8735 at 10 s, 4.7563 at 25 s (`--times 0 10 25`): monotone,
+  no temporary rise at these times. With one wall temperature per heating station (until this session)
   the ROM under-heated the leading edge's titanium (547 K against its FE model's 1477 K at
   Mach 6, 50 s) and the surface lost 1.3 % (5.167 at 50 s, 5.060 at 150 s): the lower bound
   is what tells the two apart. 50 and 100 s are not flown here (the times cost a heating run
