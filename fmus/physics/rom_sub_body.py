@@ -205,6 +205,10 @@ class SubBodyModel:
         # generalised damping of the elastic coordinates (the seed's scheme has none)
         self.c_uu = (np.zeros((m, m)) if c_uu is None
                      else as_square("c_uu", c_uu, m))
+        # the modes condensed quasi-statically (with_quasi_static; None = all stepped) and the
+        # inertia and damping the step uses (those of the stepped modes only when condensed)
+        self.quasi_static = None
+        self._m_step, self._c_step = self.m_uu, self.c_uu
         self._set_stiffness(K_uu, K_ur, K_rr)
 
     # -- stiffness-dependent part --------------------------------------------------------------
@@ -272,6 +276,73 @@ class SubBodyModel:
         new._kfac = None
         return new
 
+    def with_quasi_static(self, modes) -> "SubBodyModel":
+        """A model whose modes ``modes`` (indices or a boolean mask of length m; empty or None =
+        none, this model itself) are condensed quasi-statically instead of stepped: the
+        mode-acceleration / static-correction method (Craig & Kurdila, Fundamentals of Structural
+        Dynamics, 2nd ed. 2006, the mode-acceleration method of mode superposition; Geradin &
+        Rixen, Mechanical Vibrations, 3rd ed. 2015, the mode acceleration method) for modes far above the
+        step's resolution (``omega h >> 1``), which the three-level scheme cannot follow anyway
+        (their discrete frequency tends to ``2 pi/(3 h)``: a spurious period-3 ringing).
+
+        The condensed modes ``h`` lose their own inertia and damping (the rows and columns ``h``
+        of ``m_uu`` and ``c_uu``, including any coupling to the kept modes ``k``, which a
+        mass-normalised basis does not have) and satisfy at every new level the static equation
+        of their rows of (2.100)-(2.105)::
+
+            k_hk d_k(n+1) + k_hh d_h(n+1) = f_h(n+1) + G_h x_r''(n)
+
+        with the enforced root acceleration of the step (2.111): the base-motion inertia load
+        reaches them quasi-statically. The kept modes are stepped by the three-level scheme
+        (2.112) as before, their rows coupled to ``d_h`` through ``k_kh`` (the thermal ``k(c)``
+        of :meth:`with_modal_stiffness` is not diagonal: ``k_hh``, ``k_hk`` come from it, the
+        condensed set stays). Eliminating ``d_h`` gives the three-level scheme of the statically
+        condensed (Guyan) modal system ``k_c = k_kk - k_kh k_hh^-1 k_hk``,
+        ``f_c = f_k - k_kh k_hh^-1 f_h`` (the kept rows average ``d_h`` over the three levels,
+        each level static); both are solved at once: with ``m``, ``c`` zero in the rows ``h``,
+        ``H1`` of (2.113) is ``k/3`` there and the right-hand side ``(f_h + G_h x_r'')/3``.
+        Its error against the dynamic modes is of order ``(omega_load/omega_h)^2`` (the
+        neglected ``d_h''``); the interface force (2.118) takes ``d_h''`` from the differences of
+        the static levels.
+        """
+        if modes is None:
+            return self
+        mask = np.zeros(self.n_modes, dtype=bool)
+        modes = np.asarray(modes)
+        if modes.dtype == bool:
+            if modes.shape != (self.n_modes,):
+                raise ValueError(f"a quasi-static mask must have {self.n_modes} entries; got "
+                                 f"shape {modes.shape}")
+            mask = modes.copy()
+        elif modes.size:
+            idx = modes.astype(int).ravel()
+            if idx.min() < 0 or idx.max() >= self.n_modes:
+                raise ValueError(f"quasi-static mode indices must be in [0, {self.n_modes}); "
+                                 f"got {idx.tolist()}")
+            mask[idx] = True
+        if not mask.any():
+            return self
+        new = _copy.copy(self)
+        new.quasi_static = _read_only(mask)[0]
+        keep = np.outer(~mask, ~mask)
+        new._m_step = _read_only(np.where(keep, self.m_uu, 0.0))[0]
+        new._c_step = _read_only(np.where(keep, self.c_uu, 0.0))[0]
+        new._h1 = {}
+        new._h34 = {}
+        return new
+
+    def with_quasi_static_above(self, frequency_hz, omega=None) -> "SubBodyModel":
+        """:meth:`with_quasi_static` for the modes whose natural frequency is above
+        ``frequency_hz`` (None or <= 0: none, this model). ``omega`` (m,) rad/s: the modes'
+        frequencies (e.g. a dataset's); default those of this model's ``k_uu``, ``m_uu`` diagonals
+        (exact for a mass-normalised diagonal basis)."""
+        if frequency_hz is None or frequency_hz <= 0:
+            return self
+        if omega is None:
+            omega = np.sqrt(np.abs(np.diag(self.k_uu)) / np.maximum(np.diag(self.m_uu), 1e-300))
+        omega = as_vector("omega", omega, self.n_modes)
+        return self.with_quasi_static(omega > 2.0 * np.pi * float(frequency_hz))
+
     # -- factorisations --------------------------------------------------------------------------
     def h1_factor(self, dt):
         """Factor of ``H1 = m_uu/dt^2 + c_uu/(2 dt) + k_uu/3`` (2.113, with the damping's central
@@ -279,7 +350,7 @@ class SubBodyModel:
         key = float(dt)
         fac = self._h1.get(key)
         if fac is None:
-            H1 = self.m_uu / (key * key) + self.c_uu / (2.0 * key) + self.k_uu / 3.0
+            H1 = self._m_step / (key * key) + self._c_step / (2.0 * key) + self.k_uu / 3.0
             fac = _factor_spd_or_lu(H1, f"H1 = m_uu/dt^2 + c_uu/(2 dt) + k_uu/3 (dt = {key!r})")
             if len(self._h1) > 8:
                 self._h1.clear()
@@ -292,7 +363,7 @@ class SubBodyModel:
         key = float(dt)
         mats = self._h34.get(key)
         if mats is None:
-            mh2 = self.m_uu / (key * key)
+            mh2 = self._m_step / (key * key)
             mats = _read_only(mh2, 2.0 * mh2 - self.k_uu / 3.0, -mh2 - self.k_uu / 3.0)
             if len(self._h34) > 8:
                 self._h34.clear()
@@ -546,12 +617,16 @@ def _advance(model, state, f1, xr1, v1, form, fr1, levelwise=False):
     d0, dm1 = state.d, state.d_prev
     mh2, H3, H4 = model.three_level_matrices(h)
     a_r = second_difference(xr1, state.x_r, state.x_r_prev, h)              # (2.111)
-    H2 = (f1 + state.f + state.f_prev) / 3.0 + model.G @ a_r                # (2.114)
+    Ga = model.G @ a_r
+    H2 = (f1 + state.f + state.f_prev) / 3.0 + Ga                           # (2.114)
     if not levelwise:
         rhs = H2 + H3 @ d0 + H4 @ dm1                                       # (2.115-2.116)
     else:
         rhs = H2 + mh2 @ (2.0 * d0 - dm1) - (state.g + state.g_prev) / 3.0
-    rhs = rhs + model.c_uu @ dm1 / (2.0 * h)        # damping c d' with the central difference
+    rhs = rhs + model._c_step @ dm1 / (2.0 * h)     # damping c d' with the central difference
+    qs = model.quasi_static
+    if qs is not None:      # the condensed modes' static rows (SubBodyModel.with_quasi_static)
+        rhs[qs] = (f1[qs] + Ga[qs]) / 3.0
     d1 = _solve(model.h1_factor(h), rhs)                                     # (2.112)
     d_ddot_c = second_difference(d1, d0, dm1, h)                             # (2.107)
     # (2.118): -M_ru x_u'' - K_ru x_u(avg) [- M_rr x_r'' - K_rr x_r(avg)], x_u = U x_r + Phi d
