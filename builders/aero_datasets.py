@@ -18,7 +18,9 @@ their vertices; a right-hand surface (``mirror_y``) gets the mirror image of the
 which is a basis of the right-hand surface (:mod:`builders.structures.aero_modes`). The
 whole-vehicle datasets ``ic3x_vehicle`` and ``cruiser_vehicle`` are rigid; ``cruiser_vehicle_flexible``
 is the seed's monolithic cruiser (6.1.1): the whole mesh in the fuselage's three modes
-(:mod:`builders.cruiser_fuselage`), the surfaces rigid.
+(:mod:`builders.cruiser_fuselage`), the surfaces rigid, each hinged on its beam section (the
+shapes' translation and rotation there, ``hinge_shapes``: a deflected surface is turned, not the
+fuselage's motion that carries it).
 """
 from __future__ import annotations
 
@@ -54,6 +56,9 @@ class Dataset:
     # a sub-body (one all-movable surface on its root): the aero FMU also takes the root's rigid
     # motion about this surface's hinge point (its root point) as six coordinates
     root_motion: bool = False
+    # a main body carrying its surfaces rigidly: the (S, 6, M) translation and section rotation
+    # of the main body's shapes at the surfaces' hinge points (AeroDataset.hinge_shapes)
+    hinge_shapes: Callable[[np.ndarray], np.ndarray] | None = None
 
 
 def _mirror_hinge(full: PanelMesh, mesh: PanelMesh, surface: str):
@@ -107,18 +112,23 @@ def make_dataset(ds: Dataset, path: Path) -> Path:
     else:
         shapes, freqs = np.zeros((0, mesh.n_vertices, 3)), np.zeros(0)
     root = mesh.hinges[ds.surfaces[0]][0] if ds.root_motion else None
+    carried = None
+    if ds.hinge_shapes is not None:
+        points = np.array([mesh.hinges[s][0] for s in ds.surfaces]).reshape(-1, 3)
+        carried = np.transpose(ds.hinge_shapes(points), (2, 0, 1))   # (M, S, 6)
     return save_dataset(path, ds.name, ds.vehicle, mesh, full, ds.surfaces, shapes, freqs, names,
-                        root_point=root)
+                        root_point=root, hinge_shapes=carried)
 
 
 def save_dataset(path: Path, name: str, vehicle: str, mesh: PanelMesh, full: PanelMesh,
                  surfaces, shapes: np.ndarray, freqs: np.ndarray, names=None,
-                 root_point=None) -> Path:
+                 root_point=None, hinge_shapes=None) -> Path:
     """The :class:`AeroDataset` the aero slave reads: ``mesh`` (the component), ``full`` (the
     vehicle it is cut from: reference values and the mirrored surfaces' hinges), mode ``shapes``
     (n, V, 3) and, optionally, their ``names`` (the FMU's variable descriptions) and the
     ``root_point`` of a sub-body (the FMU then takes the root's rigid motion as six more
-    coordinates)."""
+    coordinates), or the ``hinge_shapes`` (M, S, 6) of a main body's shapes carrying rigid
+    surfaces (:class:`..fmus.datasets.AeroDataset`)."""
     ref = full.reference
     verts_of = {}
     for s in surfaces:
@@ -148,6 +158,7 @@ def save_dataset(path: Path, name: str, vehicle: str, mesh: PanelMesh, full: Pan
         modes=np.asarray(shapes, dtype=float), mode_freqs=np.asarray(freqs, dtype=float),
         mode_names=None if names is None else np.array([str(n) for n in names]),
         root_point=None if root_point is None else np.asarray(root_point, dtype=float),
+        hinge_shapes=None if hinge_shapes is None else np.asarray(hinge_shapes, dtype=float),
         station_names=np.array([st.name for st in stations], dtype="U64"),
         station_triangles=st_flat, station_offsets=st_off,
         station_running_length=np.array([st.running_length for st in stations]),
@@ -191,6 +202,13 @@ def _cruiser_fuselage_modes(mesh: PanelMesh):
     StructCruiserFuselage (:mod:`builders.cruiser_fuselage`)."""
     from .cruiser_fuselage import modes_on_mesh
     return modes_on_mesh(mesh)
+
+
+def _cruiser_fuselage_hinge_shapes(points: np.ndarray) -> np.ndarray:
+    """The fuselage's three modes at the surfaces' hinge points (S, 6, 3): each surface a rigid
+    body hinged on its beam section (seed 5.1.1: rigid connections)."""
+    from .cruiser_fuselage import point_shapes
+    return point_shapes(points)
 
 
 DATASETS = {d.name: d for d in [
@@ -239,7 +257,7 @@ DATASETS = {d.name: d for d in [
     Dataset("cruiser_vehicle_flexible", "cruiser",
             tuple(g for g in cruiser.COMPONENTS["vehicle"] if g not in PROPULSION_FACES),
             surfaces=("elevon_l", "elevon_r", "rudder_l", "rudder_r"),
-            modes=_cruiser_fuselage_modes,
+            modes=_cruiser_fuselage_modes, hinge_shapes=_cruiser_fuselage_hinge_shapes,
             description="the whole AFRL cruiser deformed by the fuselage's three elastic modes "
                         "(surfaces rigid, following the fuselage), for monolithic runs"),
 ]}

@@ -370,6 +370,11 @@ class AeroDataset(Dataset):
     mode_freqs: np.ndarray = key("M")
     mode_names: np.ndarray | None = key("M", kind="U", optional=True)
     root_point: np.ndarray | None = key(3, optional=True)   # a sub-body: its root's rigid motion
+    # shapes of a main body carrying rigid surfaces: per shape and surface the translation and
+    # section rotation (body axes, per unit amplitude) at the surface's hinge point; the surface
+    # then moves rigidly with that section, its deflection turning only the rest of the shape.
+    # Absent, or a row of zeros: a shape of the surface's own, turned whole with its deflection
+    hinge_shapes: np.ndarray | None = key("M", "S", 6, optional=True)
     station_names: np.ndarray = key("N", kind="U")
     station_triangles: np.ndarray = key("NT", kind="i", index="T")   # ragged, per station
     station_offsets: np.ndarray = key("N+1", kind="i", offsets="station_triangles")

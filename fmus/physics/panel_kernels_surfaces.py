@@ -144,3 +144,65 @@ def modal_forces(phi, f) -> np.ndarray:
     """Per copy the generalised forces Phi^T F, (N, modes): ``phi`` (N, modes, 3T) the shapes at
     the panel centroids, ``f`` (N, T, 3) the panel forces (in the shapes' frame)."""
     return (phi @ f.reshape(len(f), -1, 1))[..., 0]
+
+
+# ------------------------------------------------------------ surfaces carried by a main body
+# A main body's shape (the cruiser fuselage's, on the whole vehicle's mesh) moves a rigid surface
+# hinged on it as the hinge's section moves it: translation u_h plus the section rotation
+# theta_h applied to the DEFLECTED lever, x = h + u_h + R l + theta_h x (R l) + R d, with
+# l = x0 - h and d = phi(x0) - u_h - theta_h x l what remains of the shape on the surface (the
+# beam's curvature over it, which turns with the surface). surface_motion turns the whole
+# deformed vertex, h + R (l + phi); adding first, before the turn, the difference turned back,
+# (R^T - I) u_h + (R^T theta_h - theta_h) x l, gives exactly the above. Its work-conjugate
+# generalised force on the turned-back panel forces g = R^T f at the undeflected levers l_c:
+# dQ = ((R^T - I) u_h) . sum g + (R^T theta_h - theta_h) . sum l_c x g. Both vanish at zero
+# deflection (where a surface is skipped: the results are the same bits as without).
+# Numpy only, shared by the numba and numpy paths: a few small products per deflected surface.
+
+def carried_motion(hinge_shapes, eta) -> np.ndarray:
+    """The hinges' sections' motion (N, S, 6), translation and rotation, from ``hinge_shapes``
+    (N, modes, S, 6) (mounted) and the amplitudes ``eta`` (N, modes) (or their rates)."""
+    return np.einsum("nmsk,nm->nsk", hinge_shapes, eta)
+
+
+def _turned_back_difference(a, hinge_a, delta):
+    """(R^T - I) a for (N, ..., 3) vectors ``a``, R the turn by ``delta`` (N,) about ``hinge_a``
+    (N, 3)."""
+    r_t = pa.rotation_matrix(hinge_a, -delta)                    # (N, 3, 3)
+    shape = a.shape
+    a = a.reshape(shape[0], -1, 3)
+    return (a @ np.swapaxes(r_t, 1, 2) - a).reshape(shape)
+
+
+def carry_surfaces(x, vel, sets: SurfaceSets, levers, hinge_a, delta, section, section_dot):
+    """Before :func:`surface_motion`: add to each deflected surface's deformed vertices ``x`` and
+    rates ``vel`` (N, V, 3), in place, the correction that makes its main-body motion rigid with
+    its hinge's section (block comment above). ``levers`` per surface its undeflected vertices
+    less the hinge point, (N, v_k, 3); ``section``, ``section_dot`` (N, S, 6) from
+    :func:`carried_motion`."""
+    for k, idx in enumerate(sets.verts):
+        if not np.any(delta[:, k]):
+            continue
+        for v, s in ((x, section), (vel, section_dot)):
+            du = _turned_back_difference(s[:, k, 0:3], hinge_a[:, k], delta[:, k])
+            dw = _turned_back_difference(s[:, k, 3:6], hinge_a[:, k], delta[:, k])
+            v[:, idx] += du[:, None] + pa.cross(dw[:, None], levers[k])
+
+
+def carried_forces(turned_back, sets: SurfaceSets, levers, hinge_a, delta,
+                   hinge_shapes) -> np.ndarray:
+    """(N, modes): what the main-body shapes' generalised forces gain over Phi^T (R^T f) when
+    the surfaces are carried rigidly (block comment above); ``turned_back`` (N, T, 3) the panel
+    forces turned back by the deflections, ``levers`` per surface its undeflected panel
+    centroids less the hinge point (N, t_k, 3), ``hinge_shapes`` (N, modes, S, 6)."""
+    dq = np.zeros(hinge_shapes.shape[:2])
+    for k, panels in enumerate(sets.panels):
+        if not np.any(delta[:, k]):
+            continue
+        g = turned_back[:, panels]
+        ones = np.ones(g.shape[1])
+        force, moment = ones @ g, ones @ pa.cross(levers[k], g)   # (N, 3) each
+        du = _turned_back_difference(hinge_shapes[:, :, k, 0:3], hinge_a[:, k], delta[:, k])
+        dw = _turned_back_difference(hinge_shapes[:, :, k, 3:6], hinge_a[:, k], delta[:, k])
+        dq += (du @ force[..., None])[..., 0] + (dw @ moment[..., None])[..., 0]
+    return dq

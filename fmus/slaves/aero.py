@@ -13,8 +13,13 @@ takes the panel pressures from the chosen method; the surface's normal velocity 
 root's rigid motion (translation, rotation about the root point, the dataset's own axes), applied
 exactly to the deflected surface; their generalised forces are the loads' resultant force and
 moment about the root point in those axes, what a sub-body structure's force-summation interface
-force takes (f_r = U^T F). All outputs are algebraic in the inputs, so they are computed when
-read after the inputs changed, not in ``doStep``.
+force takes (f_r = U^T F). A main body's dataset carrying rigid surfaces (``hinge_shapes``:
+the whole flexible cruiser on the fuselage's modes) moves each deflected surface with its
+hinge's section instead, the section's translation plus its rotation on the deflected lever
+(only the rest of the shape turns with the surface), and its generalised forces are the work
+of the loads on that motion (:func:`..physics.panel_kernels_surfaces.carry_surfaces`,
+``carried_forces``). All outputs are algebraic in the inputs, so they are computed when read
+after the inputs changed, not in ``doStep``.
 
 A set of identical surfaces (``N_COPIES`` > 1, a build-time class attribute: the four IC3X fins
 in one FMU) stacks the copies' panels into one mesh, each copy mounted by its own
@@ -86,6 +91,7 @@ class AeroSurface(HsvSlave):
         st.station_names = [str(s) for s in data.station_names]
         st.ref = (data.s_ref, data.c_ref, data.b_ref)
         st.root_point0 = data.root_point
+        st.hinge_shapes0 = data.hinge_shapes  # (modes, surfaces, 6) or None
         st.n_el = len(st.modes0)
         st.n_root = 0 if st.root_point0 is None else 6
         n_modes, n_surf, n_st = st.n_el + st.n_root, len(st.surface_names), len(st.stations)
@@ -258,6 +264,16 @@ class AeroSurface(HsvSlave):
         # mode shapes at the panel centroids, flattened: Q_c = phi_c[c] @ panel forces of copy c
         st.phi_c = ((st.modes[:, :, t[:, 0]] + st.modes[:, :, t[:, 1]] + st.modes[:, :, t[:, 2]])
                     / 3.0).reshape(st.n_copies, n_modes, 3 * n_t)
+        if st.hinge_shapes0 is not None:  # surfaces carried rigidly by the main body's shapes
+            hs = st.hinge_shapes0.reshape(st.n_el, -1, 2, 3)           # translation, rotation
+            hs = np.einsum("msqj,nij->nmsqi", hs, mount)
+            hs[:, :, :, 1] *= st.mount_det                             # rotations: axial vectors
+            st.hinge_shapes = np.ascontiguousarray(hs.reshape(st.n_copies, st.n_el, -1, 6))
+            c0 = (st.x[:, t[:, 0]] + st.x[:, t[:, 1]] + st.x[:, t[:, 2]]) / 3.0
+            st.carry_levers = ([st.x[:, v] - st.hinge_p[:, k, None]
+                                for k, v in enumerate(st.sets.verts)],
+                               [c0[:, p] - st.hinge_p[:, k, None]
+                                for k, p in enumerate(st.sets.panels)])
         st.prepared_for = (rolls, mirror)
 
     def state_restored(self):
@@ -289,6 +305,11 @@ class AeroSurface(HsvSlave):
             x, vel = pk.deformation(st.x, st.modes_flat, eta[:, :n_el], etadot[:, :n_el])
         else:
             x, vel = st.x.copy(), np.zeros_like(st.x)
+        carried = st.hinge_shapes0 is not None and n_surf and np.any(delta)
+        if carried:  # a main body's shapes move its deflected surfaces with the hinges' sections
+            ps.carry_surfaces(x, vel, st.sets, st.carry_levers[0], st.hinge_a, delta,
+                              ps.carried_motion(st.hinge_shapes, eta[:, :n_el]),
+                              ps.carried_motion(st.hinge_shapes, etadot[:, :n_el]))
         # the surfaces' deflections (the shapes turn with their surface), the root's rigid motion
         # (exactly a rigid motion of the deflected surface), the rates of body and deflections
         root = ps.RootMotion(st.mount, st.mount_det, st.root_p, eta[:, n_el:n_el + 6],
@@ -317,7 +338,11 @@ class AeroSurface(HsvSlave):
             r[self.o_Fc] = res.force
             r[self.o_Mc] = res.moment
         if n_el:  # on the shapes turned with their surfaces: the loads turned back instead
-            r[self.o_Q[:, :n_el]] = pk.modal_forces(st.phi_c, turned_back)
+            q = pk.modal_forces(st.phi_c, turned_back)
+            if carried:  # the work of the loads on the surfaces carried by the hinges' sections
+                q += ps.carried_forces(turned_back, st.sets, st.carry_levers[1], st.hinge_a,
+                                       delta, st.hinge_shapes)
+            r[self.o_Q[:, :n_el]] = q
         if st.n_root:  # the rigid motions' generalised forces: resultant about the root point
             A_T, det = np.swapaxes(st.mount, 1, 2), st.mount_det
             m_root = res.root_moment[..., None]

@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from hsv_cosim.builders import cruiser_fuselage as cf
 from hsv_cosim.builders.component_bases import vehicle_mesh
@@ -26,17 +27,23 @@ def test_flexible_vehicle_at_rest_is_the_rigid_vehicle(built):
         np.testing.assert_allclose(flexible, rigid, rtol=0, atol=1e-12 * np.abs(rigid).max())
 
 
-def test_fuselage_generalised_forces_split_as_the_panels(built):
-    """The whole vehicle's Q on the fuselage modes, undeflected surfaces: the fuselage aero's Q
-    plus the four surfaces' loads through the attachment shapes at their hinge points (each
-    surface FMU's F and M about its hinge). The monolithic dataset moves each surface vertex
-    with the beam at its own station, the partitioned one rigidly with the hinge's section: they
-    differ by the beam's curvature over the surfaces' 4.3 m chords near the free tail (where
-    the bending moment, hence the curvature, vanishes), measured 0.25 %, 0.90 % and 0.40 % of
-    each mode's Q (2 % allowed; -479, 311, 36.6 N at Mach 6, p_inf 3,168 Pa, 2 deg)."""
+@pytest.mark.parametrize("elevons_deg", [0.0, 13.5])
+def test_fuselage_generalised_forces_split_as_the_panels(built, elevons_deg):
+    """The whole vehicle's Q on the fuselage modes: the fuselage aero's Q plus the four
+    surfaces' loads through the attachment shapes at their hinge points (each surface FMU's F
+    and M about its hinge), undeflected and with both elevons at 13.5 deg (the trim's). Each
+    deflected surface rides its hinge's section rigidly in both (the section's rotation on the
+    deflected lever); the monolithic dataset's shapes also carry the beam's curvature over the
+    surfaces' 4.3 m chords near the free tail (where the bending moment, hence the curvature,
+    vanishes), the partitioned attachment does not: measured 0.25 %, 0.90 %, 0.40 % of each
+    mode's Q undeflected (-479, 311, 36.6 N at Mach 6, p_inf 3,168 Pa, 2 deg), 0.19 %, 0.86 %,
+    0.50 % at 13.5 deg (-2,355, 346, 28.9 N; 10.7 %, 0.28 %, 17 % while the deflection turned
+    the fuselage's own motion of the surface too). 2 % allowed."""
     mesh = vehicle_mesh("cruiser")
     psi = cf.point_shapes(cf.attachment_points(mesh))          # (4, 6, 3)
-    with _open(built, "AeroCruiserVehicleFlexible", inputs=INPUTS) as inst:
+    elevons = {"delta[1]": math.radians(elevons_deg)}
+    with _open(built, "AeroCruiserVehicleFlexible",
+               inputs={**INPUTS, **elevons, "delta[2]": math.radians(elevons_deg)}) as inst:
         whole = np.array(inst.get(Q3))
     with _open(built, "AeroCruiserBody", inputs=INPUTS) as inst:
         parts = np.array(inst.get(Q3))
@@ -45,7 +52,8 @@ def test_fuselage_generalised_forces_split_as_the_panels(built):
         hinge = mesh.hinges[surf][0]
         params = {"mirror_y": surf.endswith("_r"),
                   **{f"x_ref[{i + 1}]": float(hinge[i]) for i in range(3)}}
-        loads = _loads(built, fmu, params=params, inputs=INPUTS)
+        loads = _loads(built, fmu, params=params,
+                       inputs={**INPUTS, **(elevons if fmu == "AeroCruiserElevon" else {})})
         parts = parts + psi[a].T @ np.asarray(loads)
     np.testing.assert_array_less(np.abs(parts - whole), 0.02 * np.abs(whole))
 

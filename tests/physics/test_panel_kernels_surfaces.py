@@ -81,11 +81,95 @@ def test_compiled_resultants_equal_numpy(with_root):
     assert np.abs(a.turned_back - f).max() > 0.01  # the surfaces' panels were turned back
 
 
+def _carried_case(rng):
+    """One copy of a random component with two surfaces carried by three main-body shapes
+    (each surface its own shell, as on a vehicle mesh: no panel has vertices on and off it):
+    on the surfaces each shape is its hinge section's rigid motion u + theta x l plus a
+    residual d (the beam's curvature), elsewhere random."""
+    c = _case(rng, False)
+    blocks = [np.arange(0, 20), np.arange(20, 35), np.arange(35, N_V)]
+    tri = np.array([rng.choice(b, 3, replace=False) for b in blocks for _ in range(30)])
+    sets = ps.surface_sets(blocks[:2], tri, N_V)
+    x0 = c["x"][:1]
+    hp, ha = c["hinge_p"][:1], c["hinge_a"][:1]
+    hinge_shapes = rng.normal(size=(1, 3, 2, 6))
+    modes = rng.normal(size=(3, N_V, 3))
+    residual = 0.01 * rng.normal(size=(3, N_V, 3))
+    for k, idx in enumerate(sets.verts):
+        lever = x0[0, idx] - hp[0, k]
+        u, th = hinge_shapes[0, :, k, None, 0:3], hinge_shapes[0, :, k, None, 3:6]
+        modes[:, idx] = u + np.cross(th, lever) + residual[:, idx]
+    levers = [x0[:, v] - hp[:, k, None] for k, v in enumerate(sets.verts)]
+    return x0, modes, residual, sets, hp, ha, hinge_shapes, levers, tri
+
+
+def _carried_vertices(x0, modes, sets, hp, ha, delta, hinge_shapes, levers, eta):
+    """The deformed, deflected vertices (no rates) as the aero slave makes them."""
+    x = x0 + np.einsum("mvi,m->vi", modes, eta[0])[None]
+    vel = np.zeros_like(x)
+    ps.carry_surfaces(x, vel, sets, levers, ha, delta, ps.carried_motion(hinge_shapes, eta),
+                      ps.carried_motion(hinge_shapes, 0 * eta))
+    ps.surface_motion(x, vel, sets, hp, ha, delta, np.zeros_like(delta), None, np.zeros(3),
+                      np.zeros(3))
+    return x
+
+
+def test_carried_surface_moves_with_its_hinge_section():
+    """A deflected surface on a main body's shape: x = h + u + R l + theta x (R l) + R d (the
+    section's translation, its rotation on the deflected lever, the residual turned with the
+    surface) to 1e-13 of the lever; at zero deflection carry_surfaces changes no bit."""
+    x0, modes, residual, sets, hp, ha, hs, levers, _ = _carried_case(np.random.default_rng(3))
+    eta = np.array([[0.02, -0.01, 0.015]])
+    delta = np.array([[0.3, -0.2]])
+    x = _carried_vertices(x0, modes, sets, hp, ha, delta, hs, levers, eta)
+    sec = ps.carried_motion(hs, eta)[0]
+    for k, idx in enumerate(sets.verts):
+        r = pa.rotation_matrix(ha[0, k], delta[0, k])
+        rl = levers[k][0] @ r.T
+        d = np.einsum("mvi,m->vi", residual[:, idx], eta[0]) @ r.T
+        want = hp[0, k] + sec[k, 0:3] + rl + np.cross(sec[k, 3:6], rl) + d
+        np.testing.assert_allclose(x[0, idx], want, rtol=0, atol=1e-13 * np.abs(rl).max())
+    before = x0 + np.einsum("mvi,m->vi", modes, eta[0])[None]
+    x, vel = before.copy(), np.ones_like(before)
+    ps.carry_surfaces(x, vel, sets, levers, ha, np.zeros((1, 2)), ps.carried_motion(hs, eta),
+                      ps.carried_motion(hs, eta))
+    assert np.array_equal(x, before) and np.array_equal(vel, np.ones_like(before))
+
+
+def test_carried_forces_are_the_work_conjugate():
+    """Q_j = sum over the panels of f . (the centroid's displacement per unit eta_j): the
+    kinematics are linear in eta, so the difference of the centroids at eta = e_j and 0 is
+    that displacement exactly; Phi^T (R^T f) plus carried_forces equals it to 1e-12 of the sum
+    of the magnitudes it adds (and differs from Phi^T (R^T f) alone by far more)."""
+    rng = np.random.default_rng(4)
+    x0, modes, _, sets, hp, ha, hs, _, tri = _carried_case(rng)
+    delta = np.array([[0.25, -0.35]])
+    c0 = (x0[:, tri[:, 0]] + x0[:, tri[:, 1]] + x0[:, tri[:, 2]]) / 3.0
+    vlev = [x0[:, v] - hp[:, k, None] for k, v in enumerate(sets.verts)]
+    clev = [c0[:, p] - hp[:, k, None] for k, p in enumerate(sets.panels)]
+    f = rng.normal(size=(1, len(tri), 3))
+
+    def centroids(eta):
+        x = _carried_vertices(x0, modes, sets, hp, ha, delta, hs, vlev, eta)[0]
+        return (x[tri[:, 0]] + x[tri[:, 1]] + x[tri[:, 2]]) / 3.0
+    base = centroids(np.zeros((1, 3)))
+    want = np.array([np.sum(f[0] * (centroids(np.eye(3)[j][None]) - base)) for j in range(3)])
+    res = ps.resultants(f, c0, sets, hp, ha, delta, None, np.zeros(3))
+    phi_c = ((modes[:, tri[:, 0]] + modes[:, tri[:, 1]] + modes[:, tri[:, 2]]) / 3.0
+             ).reshape(1, 3, -1)
+    turned = ps.modal_forces(phi_c, res.turned_back)
+    got = turned + ps.carried_forces(res.turned_back, sets, clev, ha, delta, hs)
+    scale = np.abs(f).sum() * (np.abs(modes).max() + np.abs(hs).max() * np.abs(c0).max())
+    np.testing.assert_allclose(got[0], want, rtol=0, atol=1e-12 * scale)
+    assert np.abs(turned[0] - want).max() > 1e-3 * scale
+
+
 FLIGHT = {"Mach": 6.0, "p_inf": 3168.0, "T_inf": 218.9, "rho_inf": 0.0504, "alpha": 0.05,
           "beta": 0.01, "omega_b[1]": 0.2, "omega_b[2]": 0.05, "omega_b[3]": -0.03}
 
 
-@pytest.mark.parametrize("name", ["AeroIc3xFinSet", "AeroIc3xFin", "AeroIc3xBody"])
+@pytest.mark.parametrize("name", ["AeroIc3xFinSet", "AeroIc3xFin", "AeroIc3xBody",
+                                  "AeroCruiserVehicleFlexible"])
 def test_aero_fmu_outputs_alike_compiled_and_numpy(built, name, monkeypatch):
     """Every output of the FMU, moved and deflected, with HSV_NUMBA unset and HSV_NUMBA=0
     (the FMU runs in this process: the variable is read at each evaluation): equal to 1e-12
