@@ -457,8 +457,14 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         self.o_omega1 = real("omega_1", "output", unit="rad/s",
                              description="First natural frequency of the current (thermally "
                                          "updated) reduced model")
+        self.k_qs = real("quasi_static_above_hz", "parameter", 0.0, min=0.0,
+                         description="Modes whose reference frequency is above this (Hz) are condensed "
+                                     "quasi-statically (mode-acceleration method, "
+                                     "SubBodyModel.with_quasi_static), the others stepped by the "
+                                     "three-level scheme; 0 = none (every mode stepped)")
         self.k_d0, self.k_ddot0 = _modal_start(self, "d", n)
         self.state = None
+        self.qs_model = st.model    # the reference model with the condensed modes (initialize)
         self.a_r = None             # root acceleration of the last step (for a restart)
         self.mount = None           # (A, B, hinge axis) of the mounting parameters (_mount)
         self.freeze_interface()
@@ -468,13 +474,17 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         st = self.static
         tc = self._thermal_c()
         if tc is None:
-            return st.model, None, st.omega_1_ref   # the reference state, exactly
+            return self.qs_model, None, st.omega_1_ref   # the reference state, exactly
+        qs = self.qs_model.quasi_static
 
         def make(c):
             k, f = self._thermal_kf(c)
             model = st.model.with_modal_stiffness(k)
-            return model, f, _first_frequency(model.k_uu, model.m_uu)
-        return self._thermal_cached(*tc, make)
+            omega_1 = _first_frequency(model.k_uu, model.m_uu)
+            return model.with_quasi_static(qs), f, omega_1
+        key, c = tc
+        # the cache is shared by the instances: the condensed set is part of the key
+        return self._thermal_cached(key if qs is None else (key, tuple(qs.tolist())), c, make)
 
     def _mount(self):
         """Dataset -> body axes: ``A`` for vectors (forces, translations) and ``B = det(A) A`` for
@@ -498,6 +508,8 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
 
     def initialize(self):
         self.mount = self._mount()
+        st = self.static
+        self.qs_model = st.model.with_quasi_static_above(float(self.r[self.k_qs]), st.omega)
         self.state = None  # the step size is known at the first doStep
         self.a_r = None
         self._reset_thermal()
