@@ -128,17 +128,19 @@ def test_partitioned_and_monolithic_trims_agree_as_the_seeds():
     - flexible (cruiser_partitioned: the elastic fuselage as the main body, the elevons as
       sub-bodies in their static deflection mounted on it; against cruiser_monolithic_flexible:
       one whole-vehicle dataset deformed by the same three fuselage modes, surfaces rigid and
-      carried by the beam): elevon within 0.45 deg (measured 0.110 deg, the partitioned closer
-      to neutral), phi within 0.017 (measured 2.5e-4), alpha within the rigid bound 5 %
-      (measured 3.7e-3 relative). The two differ as the seed's pair do: the partitioned
+      carried by the beam, each deflected surface riding its hinge's section): elevon within
+      0.45 deg (measured 0.090 deg, the partitioned closer to neutral), phi within 0.017
+      (measured 5.0e-4), alpha within the rigid bound 5 % (measured 4.1e-3 relative). The two differ as the seed's pair do: the partitioned
       elevons bend on their own and do not bend with the fuselage, the monolithic ones bend
       with it alone. The seed's own flexible pair (6.1: surfaces rigid in both, the same
       three elastic DOFs; cruiser_partitioned_rigid_surfaces against the same monolithic
-      vehicle) within the same bounds (measured 0.060 deg of elevon, 2.8e-4 of phi, 8.4e-3
-      of alpha): what is left is the surfaces riding the fuselage's bending in the monolithic
-      vehicle only, as the seed explains its differences. And the fuselage's flexibility is
+      vehicle) within the same bounds (measured 0.040 deg of elevon, 3.5e-5 of phi, 5.6e-4
+      of alpha; 0.060 deg, 2.8e-4 and 8.4e-3 while the monolithic aero FMU turned the
+      fuselage's motion of the surfaces with their deflection): what is left is the surfaces
+      riding the fuselage's bending in the monolithic vehicle only, as the seed explains its
+      differences. And the fuselage's flexibility is
       seen: the flexible monolithic elevon moves more than 0.1 % from the rigid monolithic
-      trim (measured 1.4 %, 0.19 deg), four times what the trims' tolerance allows between
+      trim (measured 1.3 %, 0.17 deg), four times what the trims' tolerance allows between
       two trims of one vehicle (2.4e-4, above)."""
     mono, rigid, mono_flexible = (_trim(v) for v in ("monolithic", "partitioned_rigid",
                                                      "monolithic_flexible"))
@@ -233,11 +235,11 @@ def test_partitioned_and_monolithic_cruiser_pitch_alike(short_runs):
     """The flexible pair of seed 6.1.2: the partitioned vehicle (elastic fuselage, elevon
     sub-bodies) against the flexible monolithic one (one whole-vehicle dataset in the fuselage
     modes). After the -0.05 deg elevon step (pitch up): the change of the pitch rate since the
-    step within 25 % of the monolithic one's at the end of the run (measured 10.0 % ahead); the
+    step within 25 % of the monolithic one's at the end of the run (measured 9.5 % ahead); the
     pitch angle's change since the start, RMSE between the two, within 25 % of the monolithic
-    pitch angle's change (measured 7.6e-5 deg against 0.0045 deg); the pitch angle's RMSE
-    itself within that plus the trims' different pitch at the start (measured 0.0016 deg, the
-    trims' alpha 0.4432 against 0.4416 deg: the elevons bend 6.6 cm at the tip under the trim
+    pitch angle's change (measured 7.8e-5 deg against 0.0045 deg); the pitch angle's RMSE
+    itself within that plus the trims' different pitch at the start (measured 0.0019 deg, the
+    trims' alpha 0.4432 against 0.4450 deg: the elevons bend 6.6 cm at the tip under the trim
     load); and the pitch rate's RMSE within 50 % of its peak (measured 0.0016 deg/s against
     0.025 deg/s). They differ by the elevons' own flexibility and by how the fuselage carries
     them (below): the rigid pair pitches alike to 1e-4
@@ -267,16 +269,14 @@ def test_partitioned_and_monolithic_cruiser_pitch_alike(short_runs):
     assert np.max(np.abs(part["struct_elevon_l.tip_deflection"])) > 1e-3
     np.testing.assert_allclose(part["struct_elevon_r.F_root[3]"],
                                part["struct_elevon_l.F_root[3]"], rtol=1e-6, atol=1e-3)
-    # the fuselage bends in both, alike: its longitudinal bending amplitude within 15 % of the
-    # monolithic one's at the start (the trims' loads) and at the end (measured -0.391 against
-    # -0.439, 11 %: the elevons' hinges 2.65 and 2.98 mm up). Most of it is how the two carry
-    # the fuselage's motion on the 13.4 deg elevons: the monolithic aero FMU turns the vertices'
-    # mode displacements with the deflected surface, the partitioned one moves the deflected
-    # elevon rigidly with its hinge; estimated from the elevons' root loads, the turned shapes
-    # put -153 of the -173 N of generalised force difference on the first mode (the
-    # translation at the hinge turned by 13.44 deg about the hinge axis against the root loads)
+    # the fuselage bends in both, alike: its longitudinal bending amplitude within 5 % of the
+    # monolithic one's at the start (the trims' loads) and at the end (measured -0.3907 against
+    # -0.3925, 0.46 %, and -0.3881 against -0.3923, 1.1 %: the elevons' hinges 2.65 mm up).
+    # Both carry the deflected elevons rigidly with the hinge's section (the monolithic aero FMU
+    # through its dataset's hinge_shapes; before it turned the fuselage's motion with the
+    # 13.5 deg elevons too: -0.439, 11 % apart)
     for k in (0, -1):
-        assert abs(part["struct.eta[1]"][k] - mono["struct.eta[1]"][k]) < 0.15 * abs(
+        assert abs(part["struct.eta[1]"][k] - mono["struct.eta[1]"][k]) < 0.05 * abs(
             mono["struct.eta[1]"][k]), (k, part["struct.eta[1]"][k], mono["struct.eta[1]"][k])
 
 
@@ -304,12 +304,14 @@ def test_rigid_surfaces_on_the_elastic_fuselage_pitch_as_the_monolithic_one(shor
     """The seed's own flexible pair (6.1: surfaces rigid in both, the fuselage's three elastic
     DOFs): cruiser_partitioned_rigid_surfaces against cruiser_monolithic_flexible. The
     pitch-rate change after the step within 5 % of the monolithic one's (measured 1.0 %; the
-    elastic elevons' partitioned vehicle: 10.0 %), the pitch response's RMSE (pitch angle less
-    its start) within 2 % of the monolithic pitch angle's change (measured 0.08 %), the pitch
-    rate's RMSE within 2 % of its peak (measured 0.44 %). What still differs is the fuselage's
-    static bending, -0.392 against -0.439 (the surfaces riding it in the monolithic vehicle
-    only, test_partitioned_and_monolithic_cruiser_pitch_alike), with the elevon trims 0.060 deg
-    apart: 5 % and 2 % hold that, and the elastic elevons' 10 % would fail them."""
+    elastic elevons' partitioned vehicle: 9.5 %), the pitch response's RMSE (pitch angle less
+    its start) within 2 % of the monolithic pitch angle's change (measured 0.04 %), the pitch
+    rate's RMSE within 2 % of its peak (measured 0.22 %). The fuselage's bending amplitude
+    within 1 % of the monolithic one's at the start and the end (measured -0.39201 against
+    -0.39252 and -0.39181 against -0.39231, 0.13 %: what is left is the beam's curvature over
+    the surfaces, which the monolithic dataset's shapes carry and the rigid attachment does
+    not), with the elevon trims 0.040 deg apart: 5 % and 2 % hold that, and the elastic
+    elevons' 9.5 % would fail them."""
     (_, mono), (_, part) = (short_runs["monolithic_flexible"],
                             short_runs["partitioned_rigid_surfaces"])
     np.testing.assert_allclose(part["time"], mono["time"])
@@ -323,3 +325,6 @@ def test_rigid_surfaces_on_the_elastic_fuselage_pitch_as_the_monolithic_one(shor
     assert rmse_response < 0.02 * np.degrees(np.ptp(mono["body.euler[2]"])), rmse_response
     r = pitch_rmse(mono, part)
     assert r["q_deg_s"] < 0.02 * np.degrees(np.max(np.abs(mono["body.omega_b[2]"]))), r
+    for k in (0, -1):
+        assert abs(part["struct.eta[1]"][k] - mono["struct.eta[1]"][k]) < 0.01 * abs(
+            mono["struct.eta[1]"][k]), (k, part["struct.eta[1]"][k], mono["struct.eta[1]"][k])
