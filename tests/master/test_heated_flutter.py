@@ -10,7 +10,7 @@ cruiser_elevon_heating.toml (aero edge conditions, heating, thermal ROM).
   flutter test's tolerance: the fit's own error on a 0.5 s trace of a root this close to the
   axis). Measured (the transverse 15-mode basis): boundary Mach 5.1247; at 5.1 fitted
   +0.01280 against the eigenvalue's +0.01255, at 5.25 -0.04168 against -0.04181.
-* Heated: the flutter Mach number at 150 s in flow 5-25 % below the cold one (the cold
+* Heated: the flutter Mach number at 150 s in flow 5-15 % below the cold one (the cold
   analysis above, shared by the module), each surface heated at its own Mach number from
   293.15 K. Measured with the ROM on the heating FMU's wall patches (`hsv heated-flutter
   cruiser_elevon_flutter --times 0 50 100 150`): 5.1247, 4.6813, 4.6165, 4.5802 (10.6 % lost
@@ -102,12 +102,13 @@ def test_heated_boundary_after_150_s_in_flow_lies_below_the_cold_one(scenario, c
     print(f"flutter Mach: cold {_onset(cold):.4f}, after 150 s in flow {heated.mach:.4f} "
           f"({100 * lost:.1f} % lost)")
     # measured (the full sweep of the scenario, brackets as here): cold 5.1247, 150 s 4.5802,
-    # 10.6 % lost. Bounds: at least 5 %, which the former station-mean ROM (1.3 %) fails: the
-    # softening comes from the leading-edge column's titanium (the mid-chord skins stay within
-    # 10 K of 293 K behind the Min-K, tests/benchmarks/elevon_heated_layers.py), so this is
-    # what fails if the ROM starves that titanium again; at most 25 %: the product's reading
-    # on the FE model's own temperatures loses 19 % in the benchmark's piston-theory estimate
-    # (a different aerodynamic model, scaled to this cold boundary: an upper reference, not
-    # the FMU pair's value).
+    # 10.6 % lost. The reference: the same FMU pair on the FE model's own temperatures (POD
+    # coordinates of the FE run at each swept Mach number, tests/benchmarks/
+    # elevon_fe_flutter.py) loses 10.1 % (4.6090). Bounds: 5-15 %, that reference +-5 points
+    # (the ROM's LE titanium runs up to 4 % of its rise off the FE's, its shields 9 %): the
+    # former station-mean ROM (1.3 %) fails the lower bound; the softening comes from the
+    # leading-edge column's titanium (the mid-chord skins stay within 10 K of 293 K behind
+    # the Min-K, tests/benchmarks/elevon_heated_layers.py), so this fails if the ROM starves
+    # that titanium again, or overheats it by far.
     assert np.isfinite(heated.mach)
-    assert 0.05 <= lost <= 0.25
+    assert 0.05 <= lost <= 0.15
