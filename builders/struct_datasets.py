@@ -123,7 +123,8 @@ def ic3x_fin_thermal_surrogate(root: str = component_bases.CHOICES["fin_root"][0
     if not np.array_equal(fin_mesh().plate.nodes, b["model"].nodes):
         raise RuntimeError("the fin thermal ROM's columns are not on the fin basis' plate nodes")
     basis = structure_thermal_basis()     # the ThermalIc3xFin ROM's modes: c = its a
-    note = ("ic3x_fin_basis phi (6 fixed-interface modes + 6 static inertia shapes)"
+    note = ("ic3x_fin_basis phi (6 fixed-interface modes + 6 static inertia shapes + 5 static "
+            "thermal shapes of synthetic coordinates)"
             if root == "band" else
             f"ic3x_fin_basis(root='shaft') phi ({len(b['freq_hz'])} fixed-interface modes of the "
             "fin on its shaft below 200 Hz; the plate's part, the shaft unheated)")
