@@ -157,7 +157,9 @@ def modal_forces(phi, f) -> np.ndarray:
 # generalised force on the turned-back panel forces g = R^T f at the undeflected levers l_c:
 # dQ = ((R^T - I) u_h) . sum g + (R^T theta_h - theta_h) . sum l_c x g. Both vanish at zero
 # deflection (where a surface is skipped: the results are the same bits as without).
-# Numpy only, shared by the numba and numpy paths: a few small products per deflected surface.
+# Numpy only, shared by the numba and numpy paths: on the flexible cruiser (670 vertices and
+# 1,336 panels per surface) 0.53 ms an evaluation with both elevons deflected, measured on a
+# loaded 2-core machine (/tmp/h5/micro.py), against some 7-10 ms for the evaluation.
 
 def carried_motion(hinge_shapes, eta) -> np.ndarray:
     """The hinges' sections' motion (N, S, 6), translation and rotation, from ``hinge_shapes``
@@ -165,44 +167,49 @@ def carried_motion(hinge_shapes, eta) -> np.ndarray:
     return np.einsum("nmsk,nm->nsk", hinge_shapes, eta)
 
 
-def _turned_back_difference(a, hinge_a, delta):
-    """(R^T - I) a for (N, ..., 3) vectors ``a``, R the turn by ``delta`` (N,) about ``hinge_a``
-    (N, 3)."""
-    r_t = pa.rotation_matrix(hinge_a, -delta)                    # (N, 3, 3)
-    shape = a.shape
-    a = a.reshape(shape[0], -1, 3)
-    return (a @ np.swapaxes(r_t, 1, 2) - a).reshape(shape)
+def turn_back(hinge_a, delta) -> np.ndarray:
+    """R^T (N, S, 3, 3): each surface's turn by its deflection, inverted (one Rodrigues call
+    for all: 60 us each)."""
+    return pa.rotation_matrix(hinge_a, -delta)
 
 
-def carry_surfaces(x, vel, sets: SurfaceSets, levers, hinge_a, delta, section, section_dot):
+def _turned_back_difference(a, r_t):
+    """(R^T - I) a for (N, n, 3) vectors ``a`` and R^T ``r_t`` (N, 3, 3)."""
+    return a @ np.swapaxes(r_t, 1, 2) - a
+
+
+def carry_surfaces(x, vel, sets: SurfaceSets, levers, r_t, delta, section, section_dot):
     """Before :func:`surface_motion`: add to each deflected surface's deformed vertices ``x`` and
     rates ``vel`` (N, V, 3), in place, the correction that makes its main-body motion rigid with
     its hinge's section (block comment above). ``levers`` per surface its undeflected vertices
-    less the hinge point, (N, v_k, 3); ``section``, ``section_dot`` (N, S, 6) from
-    :func:`carried_motion`."""
+    less the hinge point, (N, v_k, 3); ``r_t`` from :func:`turn_back`; ``section``,
+    ``section_dot`` (N, S, 6) from :func:`carried_motion`."""
     for k, idx in enumerate(sets.verts):
         if not np.any(delta[:, k]):
             continue
-        for v, s in ((x, section), (vel, section_dot)):
-            du = _turned_back_difference(s[:, k, 0:3], hinge_a[:, k], delta[:, k])
-            dw = _turned_back_difference(s[:, k, 3:6], hinge_a[:, k], delta[:, k])
-            v[:, idx] += du[:, None] + pa.cross(dw[:, None], levers[k])
+        both = np.concatenate((section[:, k], section_dot[:, k]), axis=1)  # (N, 12)
+        du, dw, du_dot, dw_dot = np.moveaxis(_turned_back_difference(
+            both.reshape(len(both), 4, 3), r_t[:, k]), 1, 0)
+        x[:, idx] += du[:, None] + pa.cross(dw[:, None], levers[k])
+        vel[:, idx] += du_dot[:, None] + pa.cross(dw_dot[:, None], levers[k])
 
 
-def carried_forces(turned_back, sets: SurfaceSets, levers, hinge_a, delta,
+def carried_forces(turned_back, sets: SurfaceSets, levers, r_t, delta,
                    hinge_shapes) -> np.ndarray:
     """(N, modes): what the main-body shapes' generalised forces gain over Phi^T (R^T f) when
     the surfaces are carried rigidly (block comment above); ``turned_back`` (N, T, 3) the panel
     forces turned back by the deflections, ``levers`` per surface its undeflected panel
-    centroids less the hinge point (N, t_k, 3), ``hinge_shapes`` (N, modes, S, 6)."""
-    dq = np.zeros(hinge_shapes.shape[:2])
+    centroids less the hinge point (N, t_k, 3), ``r_t`` from :func:`turn_back`,
+    ``hinge_shapes`` (N, modes, S, 6)."""
+    n_cp, n_m = hinge_shapes.shape[:2]
+    dq = np.zeros((n_cp, n_m))
     for k, panels in enumerate(sets.panels):
         if not np.any(delta[:, k]):
             continue
         g = turned_back[:, panels]
         ones = np.ones(g.shape[1])
         force, moment = ones @ g, ones @ pa.cross(levers[k], g)   # (N, 3) each
-        du = _turned_back_difference(hinge_shapes[:, :, k, 0:3], hinge_a[:, k], delta[:, k])
-        dw = _turned_back_difference(hinge_shapes[:, :, k, 3:6], hinge_a[:, k], delta[:, k])
-        dq += (du @ force[..., None])[..., 0] + (dw @ moment[..., None])[..., 0]
+        d = _turned_back_difference(hinge_shapes[:, :, k].reshape(n_cp, 2 * n_m, 3),
+                                    r_t[:, k])  # rows u_1, theta_1, u_2, ...
+        dq += (d[:, 0::2] @ force[..., None])[..., 0] + (d[:, 1::2] @ moment[..., None])[..., 0]
     return dq

@@ -307,7 +307,8 @@ class AeroSurface(HsvSlave):
             x, vel = st.x.copy(), np.zeros_like(st.x)
         carried = st.hinge_shapes0 is not None and n_surf and np.any(delta)
         if carried:  # a main body's shapes move its deflected surfaces with the hinges' sections
-            ps.carry_surfaces(x, vel, st.sets, st.carry_levers[0], st.hinge_a, delta,
+            r_t = ps.turn_back(st.hinge_a, delta)
+            ps.carry_surfaces(x, vel, st.sets, st.carry_levers[0], r_t, delta,
                               ps.carried_motion(st.hinge_shapes, eta[:, :n_el]),
                               ps.carried_motion(st.hinge_shapes, etadot[:, :n_el]))
         # the surfaces' deflections (the shapes turn with their surface), the root's rigid motion
@@ -340,8 +341,8 @@ class AeroSurface(HsvSlave):
         if n_el:  # on the shapes turned with their surfaces: the loads turned back instead
             q = pk.modal_forces(st.phi_c, turned_back)
             if carried:  # the work of the loads on the surfaces carried by the hinges' sections
-                q += ps.carried_forces(turned_back, st.sets, st.carry_levers[1], st.hinge_a,
-                                       delta, st.hinge_shapes)
+                q += ps.carried_forces(turned_back, st.sets, st.carry_levers[1], r_t, delta,
+                                       st.hinge_shapes)
             r[self.o_Q[:, :n_el]] = q
         if st.n_root:  # the rigid motions' generalised forces: resultant about the root point
             A_T, det = np.swapaxes(st.mount, 1, 2), st.mount_det

@@ -107,7 +107,8 @@ def _carried_vertices(x0, modes, sets, hp, ha, delta, hinge_shapes, levers, eta)
     """The deformed, deflected vertices (no rates) as the aero slave makes them."""
     x = x0 + np.einsum("mvi,m->vi", modes, eta[0])[None]
     vel = np.zeros_like(x)
-    ps.carry_surfaces(x, vel, sets, levers, ha, delta, ps.carried_motion(hinge_shapes, eta),
+    ps.carry_surfaces(x, vel, sets, levers, ps.turn_back(ha, delta), delta,
+                      ps.carried_motion(hinge_shapes, eta),
                       ps.carried_motion(hinge_shapes, 0 * eta))
     ps.surface_motion(x, vel, sets, hp, ha, delta, np.zeros_like(delta), None, np.zeros(3),
                       np.zeros(3))
@@ -131,8 +132,9 @@ def test_carried_surface_moves_with_its_hinge_section():
         np.testing.assert_allclose(x[0, idx], want, rtol=0, atol=1e-13 * np.abs(rl).max())
     before = x0 + np.einsum("mvi,m->vi", modes, eta[0])[None]
     x, vel = before.copy(), np.ones_like(before)
-    ps.carry_surfaces(x, vel, sets, levers, ha, np.zeros((1, 2)), ps.carried_motion(hs, eta),
-                      ps.carried_motion(hs, eta))
+    zero = np.zeros((1, 2))
+    ps.carry_surfaces(x, vel, sets, levers, ps.turn_back(ha, zero), zero,
+                      ps.carried_motion(hs, eta), ps.carried_motion(hs, eta))
     assert np.array_equal(x, before) and np.array_equal(vel, np.ones_like(before))
 
 
@@ -158,7 +160,8 @@ def test_carried_forces_are_the_work_conjugate():
     phi_c = ((modes[:, tri[:, 0]] + modes[:, tri[:, 1]] + modes[:, tri[:, 2]]) / 3.0
              ).reshape(1, 3, -1)
     turned = ps.modal_forces(phi_c, res.turned_back)
-    got = turned + ps.carried_forces(res.turned_back, sets, clev, ha, delta, hs)
+    got = turned + ps.carried_forces(res.turned_back, sets, clev, ps.turn_back(ha, delta),
+                                     delta, hs)
     scale = np.abs(f).sum() * (np.abs(modes).max() + np.abs(hs).max() * np.abs(c0).max())
     np.testing.assert_allclose(got[0], want, rtol=0, atol=1e-12 * scale)
     assert np.abs(turned[0] - want).max() > 1e-3 * scale
