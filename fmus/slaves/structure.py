@@ -464,7 +464,7 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
                                      "three-level scheme; 0 = none (every mode stepped)")
         self.k_d0, self.k_ddot0 = _modal_start(self, "d", n)
         self.state = None
-        self.qs_model = st.model    # the reference model with the condensed modes (initialize)
+        st.qs_models = {}           # quasi_static_above_hz -> the reference model so condensed
         self.a_r = None             # root acceleration of the last step (for a restart)
         self.mount = None           # (A, B, hinge axis) of the mounting parameters (_mount)
         self.freeze_interface()
@@ -473,9 +473,10 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         """(model, f_T or None, omega_1) at the current thermal coordinates."""
         st = self.static
         tc = self._thermal_c()
+        ref = self._reference_model()
         if tc is None:
-            return self.qs_model, None, st.omega_1_ref   # the reference state, exactly
-        qs = self.qs_model.quasi_static
+            return ref, None, st.omega_1_ref   # the reference state, exactly
+        qs = ref.quasi_static
 
         def make(c):
             k, f = self._thermal_kf(c)
@@ -485,6 +486,17 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         key, c = tc
         # the cache is shared by the instances: the condensed set is part of the key
         return self._thermal_cached(key if qs is None else (key, tuple(qs.tolist())), c, make)
+
+    def _reference_model(self):
+        """The reference model with the modes above ``quasi_static_above_hz`` condensed (the
+        model itself for 0), made once per value and kept in ``static``: a model holds LAPACK
+        routines in its cached factors, which an FMU state must not (it is serialised)."""
+        st = self.static
+        hz = float(self.r[self.k_qs])
+        model = st.qs_models.get(hz)
+        if model is None:
+            model = st.qs_models[hz] = st.model.with_quasi_static_above(hz, st.omega)
+        return model
 
     def _mount(self):
         """Dataset -> body axes: ``A`` for vectors (forces, translations) and ``B = det(A) A`` for
@@ -508,8 +520,6 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
 
     def initialize(self):
         self.mount = self._mount()
-        st = self.static
-        self.qs_model = st.model.with_quasi_static_above(float(self.r[self.k_qs]), st.omega)
         self.state = None  # the step size is known at the first doStep
         self.a_r = None
         self._reset_thermal()

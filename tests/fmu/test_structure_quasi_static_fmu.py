@@ -102,3 +102,13 @@ def test_heated_condensed_and_stepped_instances_do_not_share_models(built):
     assert np.array_equal(np.array(out_a), qs_alone)
     assert np.array_equal(np.array(out_b), dyn_alone)
     assert not np.array_equal(qs_alone, dyn_alone)
+
+
+def test_failed_condensed_step_leaves_no_trace(built):
+    """With modes condensed (and heated: a condensed thermal model per state) the FMU's state
+    still serialises, and a failed step leaves no trace (the models stay out of the state)."""
+    from tests.fmu.test_structure_fmu import (
+        _FAILING, _fin_inputs_at, assert_failed_step_leaves_no_trace)
+    assert_failed_step_leaves_no_trace(built["StructIc3xFin"],
+                                       {"interface_force": 2, "quasi_static_above_hz": 1000.0},
+                                       _fin_inputs_at, _FAILING, 1e-3)
