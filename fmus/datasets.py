@@ -427,6 +427,8 @@ class HeatingDataset(Dataset):
     def patches(self) -> tuple[list, np.ndarray]:
         """(names, station index) of the wall patches: the stations themselves when the
         dataset has none."""
+        if (self.patch_names is None) != (self.patch_station is None):
+            raise ValueError("patch_names and patch_station come together")
         if self.patch_station is None:
             return [str(s) for s in self.station_names], np.arange(len(self.station_names))
         return [str(s) for s in self.patch_names], np.asarray(self.patch_station, np.intp)

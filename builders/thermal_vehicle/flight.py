@@ -231,7 +231,7 @@ class StationFlux:
         if fs.size and (fs.min() < 0 or fs.max() >= n):
             raise ValueError(f"face_station holds indices outside the {n} stations")
         self.face_station = fs
-        self.stations = ht.Stations(*(np.asarray(v)[fs] for v in stations))
+        self.stations = stations.at(fs)
         self.grid = _edge_grid(history, dt or CHOICES["edge_grid"][0])
         self.edge = np.array([station_edge_conditions(component, history.at(t))
                               for t in self.grid])                      # (k, 4, S)

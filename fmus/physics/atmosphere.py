@@ -227,9 +227,12 @@ _T_BASE_F, _P_BASE_F = _T_BASE.tolist(), _P_BASE.tolist()
 
 def _us1976_scalar(z: float) -> AtmosphereState:
     """:func:`us1976` of one altitude (a Python float): the array path's operations in the same
-    order on floats (numpy's float64 exp and power call the C library's, as ``math.exp`` and
-    ``**`` do; sqrt is correctly rounded), the same values to the bit (tested on a grid over
-    the range and every layer base), without the array path's ~100 numpy calls."""
+    order on floats, without the array path's ~100 numpy calls. ``math.exp`` and ``**`` are the
+    C library's, the same on every x86-64 CPU; numpy's float64 exp and power are the C
+    library's too except where numpy dispatches its own SIMD routines (AVX-512 builds: within
+    1 ulp each). So the two paths agree to the bit on CPUs without AVX-512 (as where this was
+    written) and within 2 ulp everywhere (tested on a grid over the range and every layer
+    base); this path itself does not change with the CPU."""
     if not (math.isfinite(z) and H_MIN <= z <= H_MAX):
         _check_range(np.atleast_1d(z))  # raises, with the array path's message
     h = R0_GEOPOTENTIAL * z / (R0_GEOPOTENTIAL + z)

@@ -43,6 +43,11 @@ class Stations(NamedTuple):
     sweep: np.ndarray           #: rad (leading-edge stations)
     emissivity: np.ndarray      #: of the wall, [0, 1]
 
+    def at(self, index) -> "Stations":
+        """The stations ``index`` picks, in its order (repeats allowed: the wall patches or
+        faces of a station each get its description)."""
+        return Stations(*(np.asarray(v)[index] for v in self))
+
 
 class StationHeating(NamedTuple):
     """Per station, except ``q_stag``."""

@@ -156,7 +156,8 @@ def modal_forces(phi, f) -> np.ndarray:
 # (R^T - I) u_h + (R^T theta_h - theta_h) x l, gives exactly the above. Its work-conjugate
 # generalised force on the turned-back panel forces g = R^T f at the undeflected levers l_c:
 # dQ = ((R^T - I) u_h) . sum g + (R^T theta_h - theta_h) . sum l_c x g. Both vanish at zero
-# deflection (where a surface is skipped: the results are the same bits as without).
+# deflection and deflection rate (where a surface is skipped: the results are the same bits as
+# without).
 # Numpy only, shared by the numba and numpy paths: on the flexible cruiser (670 vertices and
 # 1,336 panels per surface) 0.53 ms an evaluation with both elevons deflected, measured on a
 # loaded 2-core machine (/tmp/h5/micro.py), against some 7-10 ms for the evaluation.
@@ -178,20 +179,33 @@ def _turned_back_difference(a, r_t):
     return a @ np.swapaxes(r_t, 1, 2) - a
 
 
-def carry_surfaces(x, vel, sets: SurfaceSets, levers, r_t, delta, section, section_dot):
-    """Before :func:`surface_motion`: add to each deflected surface's deformed vertices ``x`` and
-    rates ``vel`` (N, V, 3), in place, the correction that makes its main-body motion rigid with
-    its hinge's section (block comment above). ``levers`` per surface its undeflected vertices
-    less the hinge point, (N, v_k, 3); ``r_t`` from :func:`turn_back`; ``section``,
-    ``section_dot`` (N, S, 6) from :func:`carried_motion`."""
+def carry_surfaces(x, vel, sets: SurfaceSets, levers, r_t, delta, section, section_dot,
+                   delta_dot, hinge_a):
+    """Before :func:`surface_motion`: add to each deflected or deflecting surface's deformed
+    vertices ``x`` and rates ``vel`` (N, V, 3), in place, the correction that makes its
+    main-body motion rigid with its hinge's section (block comment above). ``levers`` per
+    surface its undeflected vertices less the hinge point, (N, v_k, 3); ``r_t`` from
+    :func:`turn_back`; ``section``, ``section_dot`` (N, S, 6) from :func:`carried_motion`;
+    ``delta_dot`` (N, S) the deflection rates about ``hinge_a`` (N, S, 3).
+
+    The rates: surface_motion adds w x (x - h) for the turn's rate w = delta_dot a, which
+    would also spin the hinge section's own motion; since R^T w = w, subtracting
+    w x (R^T u_h) + (w x R^T theta_h) x l before the turn leaves exactly
+    d/dt (u_h + R l + theta_h x (R l) + R d)."""
     for k, idx in enumerate(sets.verts):
-        if not np.any(delta[:, k]):
+        turning = np.any(delta_dot[:, k])
+        if not (np.any(delta[:, k]) or turning):
             continue
         both = np.concatenate((section[:, k], section_dot[:, k]), axis=1)  # (N, 12)
         du, dw, du_dot, dw_dot = np.moveaxis(_turned_back_difference(
             both.reshape(len(both), 4, 3), r_t[:, k]), 1, 0)
         x[:, idx] += du[:, None] + pa.cross(dw[:, None], levers[k])
         vel[:, idx] += du_dot[:, None] + pa.cross(dw_dot[:, None], levers[k])
+        if turning:
+            w = delta_dot[:, k, None] * hinge_a[:, k]                      # (N, 3)
+            u_t, th_t = section[:, k, :3] + du, section[:, k, 3:] + dw     # R^T u_h, R^T theta_h
+            vel[:, idx] -= (pa.cross(w, u_t)[:, None]
+                            + pa.cross(pa.cross(w, th_t)[:, None], levers[k]))
 
 
 def carried_forces(turned_back, sets: SurfaceSets, levers, r_t, delta,

@@ -305,12 +305,13 @@ class AeroSurface(HsvSlave):
             x, vel = pk.deformation(st.x, st.modes_flat, eta[:, :n_el], etadot[:, :n_el])
         else:
             x, vel = st.x.copy(), np.zeros_like(st.x)
-        carried = st.hinge_shapes0 is not None and n_surf and np.any(delta)
+        carried = st.hinge_shapes0 is not None and n_surf and (np.any(delta) or np.any(ddot))
         if carried:  # a main body's shapes move its deflected surfaces with the hinges' sections
             r_t = ps.turn_back(st.hinge_a, delta)
             ps.carry_surfaces(x, vel, st.sets, st.carry_levers[0], r_t, delta,
                               ps.carried_motion(st.hinge_shapes, eta[:, :n_el]),
-                              ps.carried_motion(st.hinge_shapes, etadot[:, :n_el]))
+                              ps.carried_motion(st.hinge_shapes, etadot[:, :n_el]),
+                              ddot, st.hinge_a)
         # the surfaces' deflections (the shapes turn with their surface), the root's rigid motion
         # (exactly a rigid motion of the deflected surface), the rates of body and deflections
         root = ps.RootMotion(st.mount, st.mount_det, st.root_p, eta[:, n_el:n_el + 6],

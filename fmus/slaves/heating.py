@@ -46,10 +46,9 @@ class HeatingStations(HsvSlave):
         wall, st.patch_station = data.patches()
         ps = st.patch_station
         try:
-            st.stations = ht.check_stations(ht.Stations(*(
-                np.asarray(v)[ps] for v in (data.station_kind, data.station_running_length,
-                                            data.station_radius, data.station_sweep,
-                                            data.station_emissivity))))
+            st.stations = ht.check_stations(ht.Stations(
+                data.station_kind, data.station_running_length, data.station_radius,
+                data.station_sweep, data.station_emissivity).at(ps))
         except ValueError as e:
             raise FmuInputError(f"dataset {HeatingDataset.FILE}: {e}") from None
         names = [str(s) for s in data.station_names]

@@ -127,5 +127,5 @@ def test_rom_against_fe_between_training_mach_numbers():
     assert le_ti[0] <= 0.05 * le_ti[1]
     assert le_shield[0] <= 0.11 * le_shield[1]
     assert second[0] <= 45.0
-    assert rest[0] <= 20.0
+    assert rest[0] <= 20.0  # a noise cap only: these skins rise ~6 K, so it cannot show under-heating
     assert rmse <= 0.012 * full

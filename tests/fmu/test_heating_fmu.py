@@ -132,9 +132,9 @@ def test_standalone_outputs_equal_the_physics_function(built, name, transition, 
         free = {"p_inf": ATM.p, "T_inf": ATM.T, "V_inf": V_CRUISE}
         inst.set(free)
         inst.step(1e-3)
-        st = ht.check_stations(ht.Stations(*(np.asarray(v)[ps] for v in (
+        st = ht.check_stations(ht.Stations(
             data.station_kind, data.station_running_length, data.station_radius,
-            data.station_sweep, data.station_emissivity))))
+            data.station_sweep, data.station_emissivity).at(ps))
         ref = ht.station_heating(st, *(v[ps] for v in edge.values()), T_w,
                                  transition=transition, equilibrium=equilibrium, **free)
         for q, got in [("q_w", ref.q_w), ("q_conv", ref.q_conv), ("T_aw", ref.T_aw),

@@ -57,21 +57,31 @@ def test_fin_fmu_condenses_as_the_numpy_model(built):
     with Instance(fmu, "stepped") as inst:
         inst.initialize()
         d_dyn, _ = _run(inst, steps)
-    state, ref = None, []
-    for k in range(steps):
-        f = np.zeros(n)
-        f[0], f[2], f[8] = 30.0 * math.sin(0.3 * k), -4.0, 2.0 * math.cos(0.2 * k)
-        x_r = np.r_[0.0, 0.0, 1e-4 * k * k * h, 0.0, 0.0, 0.0]
-        v_r = np.r_[0.0, 0.0, 2e-4 * k, 0.0, 0.0, 0.0]
-        if state is None:
-            state = rom_sub_body.sub_body_initial_state(
-                qs, h, d0=qs.static_modal_deflection(f), d_dot0=np.zeros(n), x_r0=x_r - h * v_r,
-                x_r_dot0=v_r, f0=f, t0=0.0)
-        state, out = rom_sub_body.sub_body_step(qs, state, f, x_r_next=x_r, x_r_dot_next=v_r)
-        ref.append(out.d)
-    ref = np.array(ref)
+    def reference(m):
+        state, d_ref, f_ref = None, [], []
+        for k in range(steps):
+            f = np.zeros(n)
+            f[0], f[2], f[8] = 30.0 * math.sin(0.3 * k), -4.0, 2.0 * math.cos(0.2 * k)
+            x_r = np.r_[0.0, 0.0, 1e-4 * k * k * h, 0.0, 0.0, 0.0]
+            v_r = np.r_[0.0, 0.0, 2e-4 * k, 0.0, 0.0, 0.0]
+            if state is None:
+                state = rom_sub_body.sub_body_initial_state(
+                    m, h, d0=m.static_modal_deflection(f), d_dot0=np.zeros(n),
+                    x_r0=x_r - h * v_r, x_r_dot0=v_r, f0=f, t0=0.0)
+            state, out = rom_sub_body.sub_body_step(m, state, f, x_r_next=x_r, x_r_dot_next=v_r)
+            d_ref.append(out.d)
+            f_ref.append(out.F_r)
+        return np.array(d_ref), np.array(f_ref)
+
+    def close(got, want):  # 1e-12 of each output's range (or size, for a near-constant one)
+        scale = np.maximum(np.ptp(want, axis=0), np.abs(want).max(axis=0))
+        return (np.abs(got - want).max(axis=0) <= 1e-12 * scale + 1e-300).all()
+
+    ref, f_ref = reference(qs)
     scale = np.maximum(np.ptp(ref, axis=0), np.abs(ref).max(axis=0))
-    assert (np.abs(d_fmu - ref).max(axis=0) <= 1e-12 * scale + 1e-300).all()
+    # the unmirrored fin's mount is the identity: F_root, M_root are the interface force F_r
+    assert close(d_fmu, ref) and close(F_fmu, f_ref)
+    assert close(d_dyn, reference(model)[0])
     hi = qs.quasi_static
     assert (np.abs(d_fmu - d_dyn).max(axis=0)[hi] > 1e-3 * scale[hi]).any()
 

@@ -386,14 +386,17 @@ def test_arrays_keep_shape_and_match_pointwise():
 
 def test_float_path_equals_the_array_path_to_the_bit():
     """A Python float takes the scalar path (the 6-DOF's one altitude per step); it gives the
-    array path's values exactly on 90,001 altitudes over the whole range (every metre-ish),
-    at every layer base (where the layer index changes) and on the 80-86 km molecular-weight
-    grid (where the interpolation's segment changes)."""
+    array path's values on 90,001 altitudes over the whole range (every metre-ish), at every
+    layer base (where the layer index changes) and on the 80-86 km molecular-weight grid
+    (where the interpolation's segment changes): within 2 ulp (numpy's own SIMD exp and power
+    on AVX-512 CPUs are within 1 ulp of the C library's; elsewhere, as on the machine this was
+    written on, the two are the same bits, and 0 ulp was measured)."""
     from hsv_cosim.fmus.physics import atmosphere as atm
     bases = atm._H_BASE * atm.R0_GEOPOTENTIAL / (atm.R0_GEOPOTENTIAL - atm._H_BASE)  # Z of each H_b
     z = np.concatenate([np.linspace(H_MIN, H_MAX, 90_001), bases, np.nextafter(bases, 0.0),
                         atm._Z_MRATIO])
     z = z[(z >= H_MIN) & (z <= H_MAX)]
     table = us1976(z)
-    for k, zk in enumerate(z.tolist()):
-        assert tuple(us1976(zk)) == tuple(float(v[k]) for v in table), zk
+    scalar = np.array([tuple(us1976(zk)) for zk in z.tolist()]).T
+    for got, want in zip(scalar, table):
+        np.testing.assert_array_max_ulp(got, np.asarray(want), maxulp=2)

@@ -109,7 +109,7 @@ def _carried_vertices(x0, modes, sets, hp, ha, delta, hinge_shapes, levers, eta)
     vel = np.zeros_like(x)
     ps.carry_surfaces(x, vel, sets, levers, ps.turn_back(ha, delta), delta,
                       ps.carried_motion(hinge_shapes, eta),
-                      ps.carried_motion(hinge_shapes, 0 * eta))
+                      ps.carried_motion(hinge_shapes, 0 * eta), np.zeros_like(delta), ha)
     ps.surface_motion(x, vel, sets, hp, ha, delta, np.zeros_like(delta), None, np.zeros(3),
                       np.zeros(3))
     return x
@@ -134,8 +134,43 @@ def test_carried_surface_moves_with_its_hinge_section():
     x, vel = before.copy(), np.ones_like(before)
     zero = np.zeros((1, 2))
     ps.carry_surfaces(x, vel, sets, levers, ps.turn_back(ha, zero), zero,
-                      ps.carried_motion(hs, eta), ps.carried_motion(hs, eta))
+                      ps.carried_motion(hs, eta), ps.carried_motion(hs, eta), zero, ha)
     assert np.array_equal(x, before) and np.array_equal(vel, np.ones_like(before))
+
+
+def _carried_state(case, eta, eta_dot, delta, delta_dot):
+    """Vertices and rates of the carried surfaces at (eta, delta) moving at (eta_dot,
+    delta_dot), as the aero slave makes them."""
+    x0, modes, _, sets, hp, ha, hs, levers, _ = case
+    x = x0 + np.einsum("mvi,m->vi", modes, eta[0])[None]
+    vel = np.einsum("mvi,m->vi", modes, eta_dot[0])[None].copy()
+    ps.carry_surfaces(x, vel, sets, levers, ps.turn_back(ha, delta), delta,
+                      ps.carried_motion(hs, eta), ps.carried_motion(hs, eta_dot), delta_dot, ha)
+    ps.surface_motion(x, vel, sets, hp, ha, delta, delta_dot, None, np.zeros(3), np.zeros(3))
+    return x, vel
+
+
+@pytest.mark.parametrize("delta0", [(0.3, -0.2), (0.0, 0.0)])
+def test_carried_surface_rates_are_the_time_derivative(delta0):
+    """The vertex rates of carried surfaces, with the shapes and the deflections both moving,
+    equal the central time difference of the vertices (step 1e-6 s: truncation ~1e-12 of
+    the rates, round-off ~1e-10 of them), also at zero deflection with a nonzero rate (there
+    the turn's rate must not spin the hinge section's own motion: without the correction the
+    error is 0.19 of the largest rate on this case)."""
+    case = _carried_case(np.random.default_rng(3))
+    sets = case[3]
+    eta, eta_dot = np.array([[0.02, -0.01, 0.015]]), np.array([[0.4, 0.3, -0.5]])
+    delta, delta_dot = np.array([delta0]), np.array([[1.0, 0.5]])
+    h = 1e-6
+
+    def at(t):
+        return _carried_state(case, eta + t * eta_dot, eta_dot, delta + t * delta_dot,
+                              delta_dot)[0]
+    fd = (at(h) - at(-h)) / (2 * h)
+    vel = _carried_state(case, eta, eta_dot, delta, delta_dot)[1]
+    for idx in sets.verts:
+        scale = np.abs(fd[0, idx]).max()
+        np.testing.assert_allclose(vel[0, idx], fd[0, idx], rtol=0, atol=1e-8 * scale)
 
 
 def test_carried_forces_are_the_work_conjugate():

@@ -1010,7 +1010,8 @@ def test_free_body_diagonal_step_equals_the_dense_step_to_the_bit(n):
     """The free body's three-level step with diagonal k and c (the elementwise path) equals the
     step with the same k and c as (n, n) matrices (the dense path: products and LAPACK's solve)
     to the bit, over 40 steps with random loads and stiffnesses over 10 decades; also with
-    c left out (zero damping)."""
+    c left out (zero damping). The bit-identity rests on the BLAS solving a diagonal system by
+    division (OpenBLAS here); a BLAS that multiplies by reciprocals would differ by an ulp."""
     rng = np.random.default_rng(n)
     w2 = (TWO_PI * 10.0 ** rng.uniform(-1.0, 4.0, n)) ** 2
     w2[0] = 0.0  # a rigid mode
