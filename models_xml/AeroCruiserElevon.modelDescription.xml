@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserElevon" guid="{51a505f1-b791-1e9a-a792-f76dbadf8ba0}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+67715657edef" description="Aerodynamic loads of the left cruiser elevon (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserElevon" guid="{785f89e6-0d09-eb46-301c-2c5aa37f6267}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+1464ea180f38" description="Aerodynamic loads of the left cruiser elevon (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroCruiserElevon" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+67715657edef" codeHash="67715657edef4ab74e86be4f7b0f7785a676f72775131707aec755a21132d221" bundle="hsvlib_67715657edef" pythonfmu="0.7.0" dataRecipe="aef5e57592e27cfc95d368a4e2cfdd5333528178269ec483dbbc0257a2f1dfd5"/>
+      <Build id="0.1.0+1464ea180f38" codeHash="1464ea180f38985babe3248d28b2b56846a73348c2ab2669d293f0cce4e7f71f" bundle="hsvlib_1464ea180f38" pythonfmu="0.7.0" dataRecipe="f967d307caa703bb6f7d3d3635c64ac906ac3c7fac43e3efb2279a9ab782fa19"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserElevonClamped" guid="{c93904fe-feed-f35e-e93f-0258c8acf5eb}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+67715657edef" description="Aerodynamic loads of the left cruiser elevon alone, clamped on its pivot, in its 15 fixed-interface modes (the heated control surface of seed 6.1.3): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserElevonClamped" guid="{caeb4adf-5c92-4373-bbad-829438fccb96}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+1464ea180f38" description="Aerodynamic loads of the left cruiser elevon alone, clamped on its pivot, in its 15 fixed-interface modes (the heated control surface of seed 6.1.3): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroCruiserElevonClamped" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+67715657edef" codeHash="67715657edef4ab74e86be4f7b0f7785a676f72775131707aec755a21132d221" bundle="hsvlib_67715657edef" pythonfmu="0.7.0" dataRecipe="0bf8027754017a63a9a9b9a8768d827f5fc42cfca440ae5f9f8d7b1e319ef039"/>
+      <Build id="0.1.0+1464ea180f38" codeHash="1464ea180f38985babe3248d28b2b56846a73348c2ab2669d293f0cce4e7f71f" bundle="hsvlib_1464ea180f38" pythonfmu="0.7.0" dataRecipe="675825f2e8e4028b12d3944c8dc89debbc28fa22bbafea144b3c917d3aff2d1c"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

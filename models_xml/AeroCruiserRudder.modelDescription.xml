@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserRudder" guid="{8fa0676a-4a04-4508-2b58-398f99991624}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+67715657edef" description="Aerodynamic loads of the left cruiser rudder (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroCruiserRudder" guid="{4d20a482-fe27-2f4f-ab28-8e0c7620671b}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+1464ea180f38" description="Aerodynamic loads of the left cruiser rudder (the right one by mirror_y): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroCruiserRudder" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+67715657edef" codeHash="67715657edef4ab74e86be4f7b0f7785a676f72775131707aec755a21132d221" bundle="hsvlib_67715657edef" pythonfmu="0.7.0" dataRecipe="a2d82c798dbaa9da8a7199f05345ec44e8a6aff6940608c5f42fc3dd06dbf285"/>
+      <Build id="0.1.0+1464ea180f38" codeHash="1464ea180f38985babe3248d28b2b56846a73348c2ab2669d293f0cce4e7f71f" bundle="hsvlib_1464ea180f38" pythonfmu="0.7.0" dataRecipe="70dc8e526a47b06777e756932eae9e0a2b953852c9b591b4732604fba13f675a"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanel" guid="{0c3b6f01-95b3-a1db-2776-f8cec2d17fd3}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+67715657edef" description="Piston-theory loads on the 2-D flutter panel (a simply supported strip on the upper surface; builders/panel_datasets.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanel" guid="{70e6bd6b-2765-b736-2e4a-90486263f188}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+1464ea180f38" description="Piston-theory loads on the 2-D flutter panel (a simply supported strip on the upper surface; builders/panel_datasets.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroFlutterPanel" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -46,7 +46,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+67715657edef" codeHash="67715657edef4ab74e86be4f7b0f7785a676f72775131707aec755a21132d221" bundle="hsvlib_67715657edef" pythonfmu="0.7.0" dataRecipe="b900c2c6ed7315fe8e232d21269b9d595f12bb869fe8ce2ee404ca44970d760d"/>
+      <Build id="0.1.0+1464ea180f38" codeHash="1464ea180f38985babe3248d28b2b56846a73348c2ab2669d293f0cce4e7f71f" bundle="hsvlib_1464ea180f38" pythonfmu="0.7.0" dataRecipe="81d85eddcb9b85aab1f208713f3e003e0bb86234eac80c668090a453081d1bcd"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

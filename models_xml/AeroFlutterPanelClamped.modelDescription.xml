@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanelClamped" guid="{696f3fcb-72f8-9d04-8d43-627a1e44095f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+67715657edef" description="Piston-theory loads on the 2-D flutter panel, clamped at both ends (the clamped-clamped beam's modes; builders/panel_datasets.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanelClamped" guid="{a74e7a30-3e42-75de-595a-d3ed94b1384a}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+1464ea180f38" description="Piston-theory loads on the 2-D flutter panel, clamped at both ends (the clamped-clamped beam's modes; builders/panel_datasets.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroFlutterPanelClamped" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -46,7 +46,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+67715657edef" codeHash="67715657edef4ab74e86be4f7b0f7785a676f72775131707aec755a21132d221" bundle="hsvlib_67715657edef" pythonfmu="0.7.0" dataRecipe="46c5bb4fcc2f2747b905351aa8f8a7b00216f739b1eff2b88df6c172bd524efb"/>
+      <Build id="0.1.0+1464ea180f38" codeHash="1464ea180f38985babe3248d28b2b56846a73348c2ab2669d293f0cce4e7f71f" bundle="hsvlib_1464ea180f38" pythonfmu="0.7.0" dataRecipe="50cf9b5db4edb63c6a341ab07e356ec3c4823eb46a39b882ffd0720f0c7579b4"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

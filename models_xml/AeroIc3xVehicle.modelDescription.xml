@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xVehicle" guid="{269e094d-1eac-0d27-741f-67ec3ca6ec5c}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+67715657edef" description="Aerodynamic loads of the the whole IC3X, rigid, for monolithic runs: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xVehicle" guid="{445b4e5e-ceeb-9a69-6b89-3506a5c082e6}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+1464ea180f38" description="Aerodynamic loads of the the whole IC3X, rigid, for monolithic runs: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroIc3xVehicle" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+67715657edef" codeHash="67715657edef4ab74e86be4f7b0f7785a676f72775131707aec755a21132d221" bundle="hsvlib_67715657edef" pythonfmu="0.7.0" dataRecipe="27ecd2fbe55172f6211cbe7a99bd41f05905e4cc2292854c7e46133adf588cc5"/>
+      <Build id="0.1.0+1464ea180f38" codeHash="1464ea180f38985babe3248d28b2b56846a73348c2ab2669d293f0cce4e7f71f" bundle="hsvlib_1464ea180f38" pythonfmu="0.7.0" dataRecipe="dd3948ab52d399547002ba8f031859d377ac8ab1e0e3ed548f2ae435e1dfb4bb"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutopilotIc3x" guid="{0f8fc4c1-994a-927a-9eaf-2f6a31f33191}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+f3b2ace873b6" description="IC3X pitch autopilot tracking a commanded angle of attack: PI on the alpha error with pitch-rate damping and trim feed-forward, gains scheduled on dynamic pressure and airspeed (the design poles placed on the cruise short-period model, Mach 6 at 22.9 km, scaled to them) or fixed, conditional-integration anti-windup, deflection- and rate-limited first-order actuator, x-configuration fin mixing (d, d, -d, -d).">
+<fmiModelDescription fmiVersion="2.0" modelName="AutopilotIc3x" guid="{022af317-2cab-3193-8f05-d282674acf91}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+d209fc1b2019" description="IC3X pitch autopilot tracking a commanded angle of attack: PI on the alpha error with pitch-rate damping and trim feed-forward, gains scheduled on dynamic pressure and airspeed (the design poles placed on the cruise short-period model, Mach 6 at 22.9 km, scaled to them) or fixed, conditional-integration anti-windup, deflection- and rate-limited first-order actuator, x-configuration fin mixing (d, d, -d, -d).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AutopilotIc3x" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -34,7 +34,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.002"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+f3b2ace873b6" codeHash="f3b2ace873b6c9618ad52b58a326a5a8471f33855c911875f0489a3296125894" bundle="hsvlib_f3b2ace873b6" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+d209fc1b2019" codeHash="d209fc1b2019fd8bab224fa1fcbc25f68bfbac0e570e4dba750263022b329a06" bundle="hsvlib_d209fc1b2019" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

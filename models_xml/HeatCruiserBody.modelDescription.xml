@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserBody" guid="{4298348c-5281-b06e-b516-0fe5bb691039}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+e2b7d869539b" description="Aerodynamic heating at the heating stations of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserBody" guid="{75b57874-4c37-d925-a0e9-d84461c40f1b}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+51f8913afd03" description="Aerodynamic heating at the heating stations of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface) in its three elastic modes: Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatCruiserBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+e2b7d869539b" codeHash="e2b7d869539b4a2a1162a56936fff76b89eb1806c47bcbdc3d3ed6b9091b69ea" bundle="hsvlib_e2b7d869539b" pythonfmu="0.7.0" dataRecipe="3391dd5aceb1cf7fb66c9c8251b4d69da241bb5fe43b0378625d7d9b7cf3288d"/>
+      <Build id="0.1.0+51f8913afd03" codeHash="51f8913afd03275771f461671a3868fcb8b23c1517475a6aaa64c204479cca55" bundle="hsvlib_51f8913afd03" pythonfmu="0.7.0" dataRecipe="46d81d8ed68bdeeff08a7d8eade605a8ff6136cf4e4970997e7d181d1a484c33"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserRudder" guid="{ba704b14-4266-de1f-5da2-00e607c41cb8}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+e2b7d869539b" description="Aerodynamic heating at the heating stations of the left cruiser rudder (the right one by mirror_y): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserRudder" guid="{36ca5689-67ca-2afc-44e1-b0da120fabf5}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+51f8913afd03" description="Aerodynamic heating at the heating stations of the left cruiser rudder (the right one by mirror_y): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatCruiserRudder" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+e2b7d869539b" codeHash="e2b7d869539b4a2a1162a56936fff76b89eb1806c47bcbdc3d3ed6b9091b69ea" bundle="hsvlib_e2b7d869539b" pythonfmu="0.7.0" dataRecipe="884438b1f51b9f73dda7ca65a6c966fd748b5b3ce0adb5a94f6055c958af23b9"/>
+      <Build id="0.1.0+51f8913afd03" codeHash="51f8913afd03275771f461671a3868fcb8b23c1517475a6aaa64c204479cca55" bundle="hsvlib_51f8913afd03" pythonfmu="0.7.0" dataRecipe="964fa8aad8d6b32d309dc5c72d2fc8ba5b944eca6f23d60203c023fa7dd8f67b"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

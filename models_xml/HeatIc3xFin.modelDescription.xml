@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatIc3xFin" guid="{4005327e-9171-9b07-9692-e099779aaae9}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+e2b7d869539b" description="Aerodynamic heating at the heating stations of the one IC3X all-movable fin (fin 1; the others by mount_roll): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatIc3xFin" guid="{4b9b5144-5bef-3a75-44d0-5258f04a89b9}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+51f8913afd03" description="Aerodynamic heating at the heating stations of the one IC3X all-movable fin (fin 1; the others by mount_roll): Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+e2b7d869539b" codeHash="e2b7d869539b4a2a1162a56936fff76b89eb1806c47bcbdc3d3ed6b9091b69ea" bundle="hsvlib_e2b7d869539b" pythonfmu="0.7.0" dataRecipe="84f20c0009f0aacffa4b18b936835f8145fd9983047ee4f0c96ddef569700877"/>
+      <Build id="0.1.0+51f8913afd03" codeHash="51f8913afd03275771f461671a3868fcb8b23c1517475a6aaa64c204479cca55" bundle="hsvlib_51f8913afd03" pythonfmu="0.7.0" dataRecipe="307d4a7e7248432cde38803f9fb6aa2f4b431f361fc2714448e25543468ba32b"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

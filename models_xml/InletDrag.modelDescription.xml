@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="InletDrag" guid="{00d61391-efe9-93b9-fcbc-08b48b209913}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+ae7e4cbe7d3d" description="Extra drag of a factor on the aerodynamic drag (the seed's 1.5 for the IC3X's undescribed scramjet inlet, 6.2.3): the aero FMU's force and the body's alpha, beta in, (factor - 1) D against the velocity out as a body-axes force for a 6-DOF load port.">
+<fmiModelDescription fmiVersion="2.0" modelName="InletDrag" guid="{f38bbc72-c7f6-547e-c8d4-f11914eb221a}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+8f5f85e0fdf2" description="Extra drag of a factor on the aerodynamic drag (the seed's 1.5 for the IC3X's undescribed scramjet inlet, 6.2.3): the aero FMU's force and the body's alpha, beta in, (factor - 1) D against the velocity out as a body-axes force for a 6-DOF load port.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="InletDrag" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -21,7 +21,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+ae7e4cbe7d3d" codeHash="ae7e4cbe7d3d28702eb87b1b1b1ee24290115aca33d2807788247c3bd4c52e68" bundle="hsvlib_ae7e4cbe7d3d" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+8f5f85e0fdf2" codeHash="8f5f85e0fdf26c908a9fbeae99875b4b8a3bdf2aae0dce34b81baa37c3a1f446" bundle="hsvlib_8f5f85e0fdf2" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

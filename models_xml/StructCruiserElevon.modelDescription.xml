@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevon" guid="{76d34797-2e11-b430-23de-30dc5b8c2599}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+7839882b353b" description="AFRL cruiser left elevon structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.1.2): three-level integration of its fixed-interface modes and static inertia shapes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevon" guid="{a2a75257-2bee-6a41-bc30-c7092722247a}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="AFRL cruiser left elevon structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.1.2): three-level integration of its fixed-interface modes and static inertia shapes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructCruiserElevon" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -39,7 +39,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+7839882b353b" codeHash="7839882b353b5c34bda85e30c56af627071a2b114f9f26e980ad2b1fb07cc00b" bundle="hsvlib_7839882b353b" pythonfmu="0.7.0" inputTiming="end" dataRecipe="c892973bbe9f0271773712e0170f5ccfc14a7f008ae789c96c48452489538ef2"/>
+      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" inputTiming="end" dataRecipe="e6ed6c3102559264d774c0d42d2fdcd02a0d754028d8ab5cfe652343db7199b1"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -280,76 +280,79 @@
     <ScalarVariable name="omega_1" valueReference="78" description="First natural frequency of the current (thermally updated) reduced model" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[1]" valueReference="79" description="Initial amplitude of mode 1 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="quasi_static_above_hz" valueReference="79" description="Modes whose reference frequency is above this (Hz) are condensed quasi-statically (mode-acceleration method, SubBodyModel.with_quasi_static), the others stepped by the three-level scheme; 0 = none (every mode stepped)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d0[1]" valueReference="80" description="Initial amplitude of mode 1 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[2]" valueReference="80" description="Initial amplitude of mode 2 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[2]" valueReference="81" description="Initial amplitude of mode 2 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[3]" valueReference="81" description="Initial amplitude of mode 3 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[3]" valueReference="82" description="Initial amplitude of mode 3 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[4]" valueReference="82" description="Initial amplitude of mode 4 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[4]" valueReference="83" description="Initial amplitude of mode 4 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[5]" valueReference="83" description="Initial amplitude of mode 5 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[5]" valueReference="84" description="Initial amplitude of mode 5 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[6]" valueReference="84" description="Initial amplitude of mode 6 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[6]" valueReference="85" description="Initial amplitude of mode 6 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[7]" valueReference="85" description="Initial amplitude of mode 7 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[7]" valueReference="86" description="Initial amplitude of mode 7 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[8]" valueReference="86" description="Initial amplitude of mode 8 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[8]" valueReference="87" description="Initial amplitude of mode 8 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[9]" valueReference="87" description="Initial amplitude of mode 9 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[9]" valueReference="88" description="Initial amplitude of mode 9 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[10]" valueReference="88" description="Initial amplitude of mode 10 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[10]" valueReference="89" description="Initial amplitude of mode 10 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[11]" valueReference="89" description="Initial amplitude of mode 11 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[11]" valueReference="90" description="Initial amplitude of mode 11 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[12]" valueReference="90" description="Initial amplitude of mode 12 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[12]" valueReference="91" description="Initial amplitude of mode 12 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[1]" valueReference="91" description="Initial rate of mode 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[1]" valueReference="92" description="Initial rate of mode 1" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[2]" valueReference="92" description="Initial rate of mode 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[2]" valueReference="93" description="Initial rate of mode 2" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[3]" valueReference="93" description="Initial rate of mode 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[3]" valueReference="94" description="Initial rate of mode 3" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[4]" valueReference="94" description="Initial rate of mode 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[4]" valueReference="95" description="Initial rate of mode 4" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[5]" valueReference="95" description="Initial rate of mode 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[5]" valueReference="96" description="Initial rate of mode 5" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[6]" valueReference="96" description="Initial rate of mode 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[6]" valueReference="97" description="Initial rate of mode 6" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[7]" valueReference="97" description="Initial rate of mode 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[7]" valueReference="98" description="Initial rate of mode 7" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[8]" valueReference="98" description="Initial rate of mode 8" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[8]" valueReference="99" description="Initial rate of mode 8" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[9]" valueReference="99" description="Initial rate of mode 9" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[9]" valueReference="100" description="Initial rate of mode 9" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[10]" valueReference="100" description="Initial rate of mode 10" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[10]" valueReference="101" description="Initial rate of mode 10" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[11]" valueReference="101" description="Initial rate of mode 11" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[11]" valueReference="102" description="Initial rate of mode 11" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[12]" valueReference="102" description="Initial rate of mode 12" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[12]" valueReference="103" description="Initial rate of mode 12" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
   </ModelVariables>

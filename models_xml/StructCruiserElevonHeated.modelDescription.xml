@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevonHeated" guid="{31d3d974-e005-1d1a-6006-baaa92ec788c}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+7839882b353b" description="The AFRL cruiser's control surface alone, clamped on its pivot, in its 15 fixed-interface modes (free-body form, undamped) with its thermoelastic stiffness on the ThermalCruiserElevon coordinates c (Klock 2017, sections 2.8, 6.1.3; builders/heated_elevon.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevonHeated" guid="{a6c8a41d-68aa-54d5-9996-a880d842754d}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="The AFRL cruiser's control surface alone, clamped on its pivot, in its 15 fixed-interface modes (free-body form, undamped) with its thermoelastic stiffness on the ThermalCruiserElevon coordinates c (Klock 2017, sections 2.8, 6.1.3; builders/heated_elevon.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructCruiserElevonHeated" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -21,7 +21,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+7839882b353b" codeHash="7839882b353b5c34bda85e30c56af627071a2b114f9f26e980ad2b1fb07cc00b" bundle="hsvlib_7839882b353b" pythonfmu="0.7.0" dataRecipe="d5b8e779569d8d881648ddc5949725b1a2d182cde2eb330aac96952074e389cb"/>
+      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" dataRecipe="a3e0765eeb0cca7045ccaae78a834cba985d61229f017ed3d68603ef2fd44cb1"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

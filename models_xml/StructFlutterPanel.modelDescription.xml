@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPanel" guid="{81d45aee-89d1-f997-2848-1fd771d55b97}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+7839882b353b" description="The 2-D flutter panel's in-vacuo modes (free-body form, no damping).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPanel" guid="{e0af4239-6e70-c052-f8ad-128caff47d8e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="The 2-D flutter panel's in-vacuo modes (free-body form, no damping).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructFlutterPanel" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -17,7 +17,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+7839882b353b" codeHash="7839882b353b5c34bda85e30c56af627071a2b114f9f26e980ad2b1fb07cc00b" bundle="hsvlib_7839882b353b" pythonfmu="0.7.0" dataRecipe="723ab522aa3333626faf2f4d4a8d7e3bbf31575c12c653a85474c21e4a4d0ddc"/>
+      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" dataRecipe="9a94d7076fb585648f9a7aa69625f836132e66557a6cea3c54a6e2dba09ac010"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

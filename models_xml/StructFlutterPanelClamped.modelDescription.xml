@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPanelClamped" guid="{fb0cad75-bb1d-5077-43cf-4b369bfe9e9e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+7839882b353b" description="The clamped 2-D flutter panel's in-vacuo modes (free-body form, no damping).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPanelClamped" guid="{edddd793-ae8a-3027-84e0-6637bb5173c5}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="The clamped 2-D flutter panel's in-vacuo modes (free-body form, no damping).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructFlutterPanelClamped" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -17,7 +17,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+7839882b353b" codeHash="7839882b353b5c34bda85e30c56af627071a2b114f9f26e980ad2b1fb07cc00b" bundle="hsvlib_7839882b353b" pythonfmu="0.7.0" dataRecipe="45cec809baff8140d83eb7abe13173b7237452d1d8bfa2361ea64f3239c7fdab"/>
+      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" dataRecipe="fe76c1efdce356adcd0976e3767f0242d26cd47f84a6216324b00c60fba660e8"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{f09bee69-8026-a574-5e64-af08fc6f6426}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+7839882b353b" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xBody" guid="{71c6d6fd-6ff8-0dea-f9b5-cff254d93a75}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="IC3X body structure, free main body in its elastic beam modes (Klock 2017, section 2.7.1): generalised aerodynamic forces and fin interface loads in, modal amplitudes and the elastic motion of the fin roots out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+7839882b353b" codeHash="7839882b353b5c34bda85e30c56af627071a2b114f9f26e980ad2b1fb07cc00b" bundle="hsvlib_7839882b353b" pythonfmu="0.7.0" inputTiming="end" dataRecipe="f512e5dec4f8f633b85a652748239581a48842820a4fb003747246ac1a595265"/>
+      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" inputTiming="end" dataRecipe="a608719f733d31ce6cc273f2474408191588b9ec4bfa07175a2d5504b580b9f7"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

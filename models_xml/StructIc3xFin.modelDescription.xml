@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{2ce0911f-69c7-2786-ae75-d1d3d395c515}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+7839882b353b" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFin" guid="{57f797a6-2111-1949-4dee-b11574883179}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="IC3X fin structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5): three-level integration of its fixed-interface modes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+7839882b353b" codeHash="7839882b353b5c34bda85e30c56af627071a2b114f9f26e980ad2b1fb07cc00b" bundle="hsvlib_7839882b353b" pythonfmu="0.7.0" inputTiming="end" dataRecipe="dbcee57971ec60fd9acf7739dbf9a7ff6323651cfa2278a0ef651cfda732c123"/>
+      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" inputTiming="end" dataRecipe="187ed7855b648453a9e21b96cfb7b3436d5fb0ae3ea9ddfd4f2c0c94d42fab6a"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -344,106 +344,109 @@
     <ScalarVariable name="omega_1" valueReference="98" description="First natural frequency of the current (thermally updated) reduced model" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[1]" valueReference="99" description="Initial amplitude of mode 1 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="quasi_static_above_hz" valueReference="99" description="Modes whose reference frequency is above this (Hz) are condensed quasi-statically (mode-acceleration method, SubBodyModel.with_quasi_static), the others stepped by the three-level scheme; 0 = none (every mode stepped)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d0[1]" valueReference="100" description="Initial amplitude of mode 1 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[2]" valueReference="100" description="Initial amplitude of mode 2 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[2]" valueReference="101" description="Initial amplitude of mode 2 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[3]" valueReference="101" description="Initial amplitude of mode 3 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[3]" valueReference="102" description="Initial amplitude of mode 3 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[4]" valueReference="102" description="Initial amplitude of mode 4 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[4]" valueReference="103" description="Initial amplitude of mode 4 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[5]" valueReference="103" description="Initial amplitude of mode 5 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[5]" valueReference="104" description="Initial amplitude of mode 5 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[6]" valueReference="104" description="Initial amplitude of mode 6 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[6]" valueReference="105" description="Initial amplitude of mode 6 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[7]" valueReference="105" description="Initial amplitude of mode 7 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[7]" valueReference="106" description="Initial amplitude of mode 7 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[8]" valueReference="106" description="Initial amplitude of mode 8 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[8]" valueReference="107" description="Initial amplitude of mode 8 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[9]" valueReference="107" description="Initial amplitude of mode 9 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[9]" valueReference="108" description="Initial amplitude of mode 9 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[10]" valueReference="108" description="Initial amplitude of mode 10 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[10]" valueReference="109" description="Initial amplitude of mode 10 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[11]" valueReference="109" description="Initial amplitude of mode 11 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[11]" valueReference="110" description="Initial amplitude of mode 11 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[12]" valueReference="110" description="Initial amplitude of mode 12 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[12]" valueReference="111" description="Initial amplitude of mode 12 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[13]" valueReference="111" description="Initial amplitude of mode 13 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[13]" valueReference="112" description="Initial amplitude of mode 13 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[14]" valueReference="112" description="Initial amplitude of mode 14 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[14]" valueReference="113" description="Initial amplitude of mode 14 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[15]" valueReference="113" description="Initial amplitude of mode 15 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[15]" valueReference="114" description="Initial amplitude of mode 15 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[16]" valueReference="114" description="Initial amplitude of mode 16 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[16]" valueReference="115" description="Initial amplitude of mode 16 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[17]" valueReference="115" description="Initial amplitude of mode 17 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[17]" valueReference="116" description="Initial amplitude of mode 17 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[1]" valueReference="116" description="Initial rate of mode 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[1]" valueReference="117" description="Initial rate of mode 1" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[2]" valueReference="117" description="Initial rate of mode 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[2]" valueReference="118" description="Initial rate of mode 2" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[3]" valueReference="118" description="Initial rate of mode 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[3]" valueReference="119" description="Initial rate of mode 3" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[4]" valueReference="119" description="Initial rate of mode 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[4]" valueReference="120" description="Initial rate of mode 4" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[5]" valueReference="120" description="Initial rate of mode 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[5]" valueReference="121" description="Initial rate of mode 5" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[6]" valueReference="121" description="Initial rate of mode 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[6]" valueReference="122" description="Initial rate of mode 6" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[7]" valueReference="122" description="Initial rate of mode 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[7]" valueReference="123" description="Initial rate of mode 7" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[8]" valueReference="123" description="Initial rate of mode 8" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[8]" valueReference="124" description="Initial rate of mode 8" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[9]" valueReference="124" description="Initial rate of mode 9" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[9]" valueReference="125" description="Initial rate of mode 9" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[10]" valueReference="125" description="Initial rate of mode 10" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[10]" valueReference="126" description="Initial rate of mode 10" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[11]" valueReference="126" description="Initial rate of mode 11" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[11]" valueReference="127" description="Initial rate of mode 11" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[12]" valueReference="127" description="Initial rate of mode 12" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[12]" valueReference="128" description="Initial rate of mode 12" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[13]" valueReference="128" description="Initial rate of mode 13" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[13]" valueReference="129" description="Initial rate of mode 13" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[14]" valueReference="129" description="Initial rate of mode 14" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[14]" valueReference="130" description="Initial rate of mode 14" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[15]" valueReference="130" description="Initial rate of mode 15" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[15]" valueReference="131" description="Initial rate of mode 15" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[16]" valueReference="131" description="Initial rate of mode 16" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[16]" valueReference="132" description="Initial rate of mode 16" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[17]" valueReference="132" description="Initial rate of mode 17" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[17]" valueReference="133" description="Initial rate of mode 17" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFinShaft" guid="{60d025e8-3192-cef5-959f-6dcfae73923d}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+7839882b353b" description="IC3X fin on its carbon-carbon root shaft (a cubic beam, 17.8 cm, 2.0 cm diameter), displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.2.1): three-level integration of its fixed-interface modes below 200 Hz under aerodynamic generalised forces and enforced motion of the shaft's inboard end; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFinShaft" guid="{18f87cf0-d7c1-74e1-b9a8-c0169aad351e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="IC3X fin on its carbon-carbon root shaft (a cubic beam, 17.8 cm, 2.0 cm diameter), displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.2.1): three-level integration of its fixed-interface modes below 200 Hz under aerodynamic generalised forces and enforced motion of the shaft's inboard end; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xFinShaft" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+7839882b353b" codeHash="7839882b353b5c34bda85e30c56af627071a2b114f9f26e980ad2b1fb07cc00b" bundle="hsvlib_7839882b353b" pythonfmu="0.7.0" inputTiming="end" dataRecipe="0d23d19322a9d3630ca7cd03294a7f6af08bb0ad4d79f3f2fccef8410f7e71e9"/>
+      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" inputTiming="end" dataRecipe="a6241901fcf06a3579fb20abfd09ba811793a77a6738cc68de11a8d2331cf684"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -227,28 +227,31 @@
     <ScalarVariable name="omega_1" valueReference="59" description="First natural frequency of the current (thermally updated) reduced model" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[1]" valueReference="60" description="Initial amplitude of mode 1 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="quasi_static_above_hz" valueReference="60" description="Modes whose reference frequency is above this (Hz) are condensed quasi-statically (mode-acceleration method, SubBodyModel.with_quasi_static), the others stepped by the three-level scheme; 0 = none (every mode stepped)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d0[1]" valueReference="61" description="Initial amplitude of mode 1 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[2]" valueReference="61" description="Initial amplitude of mode 2 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[2]" valueReference="62" description="Initial amplitude of mode 2 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[3]" valueReference="62" description="Initial amplitude of mode 3 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[3]" valueReference="63" description="Initial amplitude of mode 3 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d0[4]" valueReference="63" description="Initial amplitude of mode 4 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d0[4]" valueReference="64" description="Initial amplitude of mode 4 (added to the static deflection if static_start)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[1]" valueReference="64" description="Initial rate of mode 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[1]" valueReference="65" description="Initial rate of mode 1" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[2]" valueReference="65" description="Initial rate of mode 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[2]" valueReference="66" description="Initial rate of mode 2" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[3]" valueReference="66" description="Initial rate of mode 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[3]" valueReference="67" description="Initial rate of mode 3" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_dot0[4]" valueReference="67" description="Initial rate of mode 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="d_dot0[4]" valueReference="68" description="Initial rate of mode 4" causality="parameter" variability="fixed" initial="exact">
       <Real start="0" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
   </ModelVariables>

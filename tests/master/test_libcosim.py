@@ -118,7 +118,28 @@ def _ours(system, fmus: dict, steps: int, h: float) -> dict:
 
 # the aeroelastic system: 11 instances, 441 connections; the structures' end-value inputs get
 # window-start values here as in our explicit Jacobi plan (both are the same explicit scheme)
-@pytest.mark.parametrize("ssd, steps", [("ic3x_rigid_glide.ssd", 25), ("ic3x_aeroelastic.ssd", 10)])
+# Every other shipped system for 3 windows (each window runs every FMU's step at least once, and
+# the third consumes outputs computed from inputs another FMU stepped: what an exchange error
+# would show); a new system in models_xml joins by itself.
+_PROVEN_LONGER = {"ic3x_rigid_glide.ssd": 25, "ic3x_aeroelastic.ssd": 10}
+_SHIPPED = sorted(p.name for p in (REPO / "models_xml").glob("*.ssd"))
+# Known defect, found when every shipped system joined this test (2026-12-17): in these the two
+# runs differ after the first window already (fin roots 8e-7 to 1.3e-6, the body's a_b 1.6e-7
+# relative; then growing), not at round-off. Not yet explained: the systems with the fin-set
+# aero FMU or the cruiser's elastic fuselage; the single-fin aeroelastic system and the rigid
+# ones agree to 1e-12. Suspected: the values exchanged in Initialization Mode.
+_DIFFER = {"cruiser_monolithic_flexible.ssd", "cruiser_partitioned.ssd",
+           "cruiser_partitioned_rigid_surfaces.ssd", "ic3x_aeroelastic_finset.ssd",
+           "ic3x_aerothermoelastic.ssd", "ic3x_terminal.ssd"}
+
+
+def _case(ssd):
+    mark = pytest.mark.xfail(reason="ours and libcosim differ from the first window (known "
+                                    "defect, see _DIFFER)", strict=False) if ssd in _DIFFER else ()
+    return pytest.param(ssd, _PROVEN_LONGER.get(ssd, 3), marks=mark)
+
+
+@pytest.mark.parametrize("ssd, steps", [_case(s) for s in _SHIPPED])
 def test_shipped_system_as_ssp_in_libcosim_matches_our_jacobi_run(built, tmp_path, ssd, steps):
     system = ssp.read_system(REPO / "models_xml" / ssd)
     fmus = ssp.resolve_fmus(system, [Path(next(iter(built.values()))).parent])
