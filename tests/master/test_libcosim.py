@@ -123,19 +123,23 @@ def _ours(system, fmus: dict, steps: int, h: float) -> dict:
 # would show); a new system in models_xml joins by itself.
 _PROVEN_LONGER = {"ic3x_rigid_glide.ssd": 25, "ic3x_aeroelastic.ssd": 10}
 _SHIPPED = sorted(p.name for p in (REPO / "models_xml").glob("*.ssd"))
-# Known defect, found when every shipped system joined this test (2026-12-17): in these the two
-# runs differ after the first window already (fin roots 8e-7 to 1.3e-6, the body's a_b 1.6e-7
-# relative; then growing), not at round-off. Not yet explained: the systems with the fin-set
-# aero FMU or the cruiser's elastic fuselage; the single-fin aeroelastic system and the rigid
-# ones agree to 1e-12. Suspected: the values exchanged in Initialization Mode.
+# Known difference, found when every shipped system joined this test (2026-12-17): in these the
+# two runs differ after the first window already (fin roots 8e-7 to 1.3e-6, the body's a_b
+# 1.6e-7 relative; then growing), not at round-off. Their start holds an algebraic loop (aero
+# loads <-> elastic shapes) that our master iterates until it settles (initial_iterations, up to
+# 100), while libcosim transfers the values once per simulator in Initialization Mode (as many
+# passes as instances). Measured on ic3x_aeroelastic_finset (8 instances): our loop has not
+# settled after 8 passes (the 8-pass start is what libcosim starts from); ic3x_aeroelastic's 11
+# passes settle it, and it agrees to 1e-12. To mend: a start that settles in fewer passes, or
+# compare against ours run with libcosim's pass count.
 _DIFFER = {"cruiser_monolithic_flexible.ssd", "cruiser_partitioned.ssd",
            "cruiser_partitioned_rigid_surfaces.ssd", "ic3x_aeroelastic_finset.ssd",
            "ic3x_aerothermoelastic.ssd", "ic3x_terminal.ssd"}
 
 
 def _case(ssd):
-    mark = pytest.mark.xfail(reason="ours and libcosim differ from the first window (known "
-                                    "defect, see _DIFFER)", strict=False) if ssd in _DIFFER else ()
+    mark = pytest.mark.xfail(reason="libcosim's start leaves the algebraic loop unsettled "
+                                    "(see _DIFFER)", strict=False) if ssd in _DIFFER else ()
     return pytest.param(ssd, _PROVEN_LONGER.get(ssd, 3), marks=mark)
 
 
