@@ -18,7 +18,8 @@ from hsv_cosim.master.validation import validate
 FULL = BuildInfo("0.1.0+0123456789ab", "0123456789ab" + "f" * 52, "hsvlib_0123456789ab",
                  pythonfmu="0.7.0", data_recipe="d" * 64, input_timing=InputTiming.END)
 BARE = BuildInfo("0.1.0+0123456789ab", "0123456789ab" + "f" * 52, "hsvlib_0123456789ab")
-THREE_LEVEL = {"StructIc3xBody", "StructIc3xFin", "StructIc3xFinShaft", "StructCruiserElevon"}  # take end values
+THREE_LEVEL = {"StructIc3xBody", "StructIc3xFin", "StructIc3xFinShaft", "StructCruiserElevon",
+               "StructCruiserFuselage"}  # take end values
 # the least a pythonfmu model description holds for complete_model_description
 RAW = (b'<fmiModelDescription fmiVersion="2.0" modelName="X" guid="x">'
        b'<CoSimulation modelIdentifier="X"/><ModelVariables/><ModelStructure/>'
