@@ -403,12 +403,18 @@ def cruiser_monolithic(models_xml: Path) -> ssp.System:
                                                "PropCruiser"))
     b = SystemBuilder("cruiser_monolithic", "AFRL cruiser monolithic: 6-DOF body, whole-vehicle "
                                             "aero, scramjet; Mach 6 at 26 km")
+    _add_whole_vehicle(b, mds, "AeroCruiserVehicle")
+    return b.system(0.0, 3.0, 0.001, connector_order="use")
+
+
+def _add_whole_vehicle(b: SystemBuilder, mds, aero_fmu: str):
+    """The monolithic cruisers' common part: the 6-DOF body (with the scramjet on port 2) and
+    the whole-vehicle aero FMU ``aero_fmu`` as ``aero`` on load port 1, fed the flight state."""
     ref = _add_cruiser_body(b, mds)
-    b.add("aero", mds["AeroCruiserVehicle"], dict(ref, method=1))
+    b.add("aero", mds[aero_fmu], dict(ref, method=1))
     _feed_flight(b, "aero")
     b.connect("aero.F", "body.F1")
     b.connect("aero.M", "body.M1")
-    return b.system(0.0, 3.0, 0.001, connector_order="use")
 
 
 def cruiser_monolithic_flexible(models_xml: Path) -> ssp.System:
@@ -424,11 +430,7 @@ def cruiser_monolithic_flexible(models_xml: Path) -> ssp.System:
                                                      "body, whole-vehicle aero in the fuselage "
                                                      "modes, fuselage structure, scramjet; Mach "
                                                      "6 at 26 km")
-    ref = _add_cruiser_body(b, mds)
-    b.add("aero", mds["AeroCruiserVehicleFlexible"], dict(ref, method=1))
-    _feed_flight(b, "aero")
-    b.connect("aero.F", "body.F1")
-    b.connect("aero.M", "body.M1")
+    _add_whole_vehicle(b, mds, "AeroCruiserVehicleFlexible")
     add_fuselage(b, mds)
     return b.system(0.0, 3.0, 0.001)
 
