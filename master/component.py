@@ -53,13 +53,16 @@ def read_build_info(fmu_path: Path) -> BuildInfo | None:
 
 
 class ValueVector:
-    """Preallocated value references and values for one batched get or set on one FMU."""
+    """Preallocated value references and values for one batched get or set on one FMU.
+    ``read_at``: the component's :attr:`Component.changes` when :meth:`Component.get` last
+    filled ``values`` (None: never), so that a reader can tell whether they are still current."""
 
     def __init__(self, vrs):
         self.n = len(vrs)
         self.vrs = (ctypes.c_uint32 * self.n)(*vrs)
         self.buf = (ctypes.c_double * self.n)()
         self.values = np.frombuffer(self.buf, dtype=np.float64)  # a view: no copies
+        self.read_at = None
 
 
 class Component:
@@ -69,6 +72,11 @@ class Component:
                  logging_on: bool = False):
         self.name = name
         self.path = Path(fmu_path)
+        # counts the calls through this wrapper that may change what the FMU's outputs read
+        # (set, step, state restore, reset, initialization): a vector read at the current count
+        # holds the FMU's current values (:meth:`is_current`); calls that bypass the wrapper
+        # (its fmpy object ``fmu``) are not counted
+        self.changes = 0
         self.md = read_model_description(str(self.path))
         if self.md.coSimulation is None:
             raise FmuError(name, "load", ERROR, None, [], f"{self.path} is not a co-simulation FMU")
@@ -167,6 +175,7 @@ class Component:
     # ---------------------------------------------------------------- life cycle
     def setup(self, start_time: float, stop_time: float | None = None):
         self.time = start_time
+        self.changes += 1
         f = self._fn
         self._check("fmi2SetupExperiment", f["fmi2SetupExperiment"](
             self._c, 0, 0.0, start_time, 0 if stop_time is None else 1,
@@ -176,16 +185,19 @@ class Component:
     def reset(self):
         """``fmi2Reset``: the instance as ``fmi2Instantiate`` left it (every variable at its
         start value; fixed parameters may be set again after :meth:`setup`)."""
+        self.changes += 1
         try:
             self.fmu.reset()
         except Exception:  # fmpy raises its own exception type: report it as the FMU's
             raise FmuError(self.name, "fmi2Reset", ERROR, self.time, self.messages) from None
 
     def exit_initialization(self):
+        self.changes += 1
         self._check("fmi2ExitInitializationMode", self._fn["fmi2ExitInitializationMode"](self._c))
 
     def set_start_values(self, values: dict):
         """Parameters and start values by name, any FMI type."""
+        self.changes += 1
         for name, value in values.items():
             v = self.variable(name)
             vr = (ctypes.c_uint32 * 1)(v.valueReference)
@@ -207,11 +219,19 @@ class Component:
             status = self._get_real(self._c, vec.vrs, vec.n, vec.buf)
             self.wall_time += _time.perf_counter() - w0
             if status > WARNING:
+                vec.read_at = None
                 self._check("fmi2GetReal", status)
+        vec.read_at = self.changes
         return vec.values
+
+    def is_current(self, vec: ValueVector) -> bool:
+        """Whether ``vec.values`` are what :meth:`get` would read now: read by it, and no call
+        through this wrapper since that may have changed the FMU's outputs."""
+        return vec.read_at == self.changes
 
     def set(self, vec: ValueVector, values=None):
         """Write ``values`` (or what is already in ``vec.values``)."""
+        self.changes += 1
         if values is not None:
             vec.values[:] = values
         if vec.n:
@@ -222,6 +242,7 @@ class Component:
     def do_step(self, t: float, h: float) -> bool:
         """Step; True on fmi2OK/Warning, False on fmi2Discard; raises on Error/Fatal."""
         self.time = t
+        self.changes += 1
         w0 = _time.perf_counter()
         status = self._do_step(self._c, t, h, 1)
         self.wall_time += _time.perf_counter() - w0
@@ -239,6 +260,7 @@ class Component:
         return state
 
     def set_state(self, state):
+        self.changes += 1
         self._check("fmi2SetFMUstate", self._fn["fmi2SetFMUstate"](self._c, state))
 
     def free_state(self, state):

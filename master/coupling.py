@@ -42,6 +42,7 @@ from .plan import (Convergence, GaussSeidel, Group, Interpolation, Jacobi, Plan,
                    gauss_seidel_order)
 from .plan_coupling import Predictor
 from .ssp import Connection
+from .tearing import iterated_signals
 
 
 class WindowRejected(Exception):
@@ -179,11 +180,13 @@ class Engine:
             sig.setdefault((ln.start_element, ln.start_connector), len(sig))
         self.signals = list(sig)
         self.x0 = np.zeros(len(sig))
-        self.out_idx, self.out_vec = {}, {}
+        self.out_idx, self.out_vec, self.out_names, self.out_head = {}, {}, {}, {}
         for name, comp in self.components.items():
             own = [(k, v) for (c, v), k in sig.items() if c == name]
             self.out_idx[name] = np.array([k for k, _ in own], dtype=np.intp)
-            self.out_vec[name] = comp.vector([v for _, v in own])
+            self.out_names[name] = [v for _, v in own]
+            self.out_vec[name] = comp.vector(self.out_names[name])
+            self.out_head[name] = self.out_vec[name].values  # the signals' part of the vector
         # signals produced below each group, for aggregation to its parent
         self.produced = {g.name: np.array(sorted(k for c in g.leaves() for k in self.out_idx[c]),
                                           dtype=np.intp) for g in self.groups.values()}
@@ -287,7 +290,28 @@ class Engine:
         self.components[name].set(vec)
 
     def _read_outputs(self, name: str, into: np.ndarray):
-        into[self.out_idx[name]] = self.components[name].get(self.out_vec[name])
+        self.components[name].get(self.out_vec[name])
+        into[self.out_idx[name]] = self.out_head[name]
+
+    def share_outputs(self, name: str, variables) -> np.ndarray | None:
+        """Let a reader of ``variables`` of component ``name`` (the results recorder) take them
+        from the engine's own read of its outputs instead of a call of its own: the variables
+        not among its signals join that read (one fmi2GetReal per step either way). Returns
+        their positions in ``out_vec[name]`` (a vector only ever extended, so positions stay
+        valid; read it when ``components[name].is_current(out_vec[name])``), or None for a
+        component whose outputs the engine does not read (nothing to share: the reader reads
+        it once per record instead of the engine once per step)."""
+        names = self.out_names[name]
+        if not names:
+            return None
+        extra = [v for v in dict.fromkeys(variables) if v not in names]
+        if extra:
+            names.extend(extra)
+            n = len(self.out_idx[name])
+            self.out_vec[name] = self.components[name].vector(names)
+            self.out_head[name] = self.out_vec[name].values[:n]
+        at = {v: k for k, v in enumerate(names)}
+        return np.array([at[v] for v in variables], dtype=np.intp)
 
     # ---------------------------------------------------------------- initialization
     def initialize(self, start: float, max_iterations: int = 100):
@@ -496,7 +520,7 @@ class _ImplicitWindow:
 
     def __init__(self, engine: Engine, group: Group):
         self.engine, self.group = engine, group
-        self.C = engine.coupled[group.name]
+        self.C = iterated_signals(engine, group)  # every coupling signal, or the torn ones
         self.atol, self.rtol = _tolerances(group, [".".join(engine.signals[k]) for k in self.C])
 
     def run(self, t: float, h: float):

@@ -95,8 +95,12 @@ class CsvRecorder(Observer):
         by_comp: dict[str, list[int]] = {}
         for j, (c, _) in enumerate(columns):
             by_comp.setdefault(c, []).append(j)
+        # each component's columns, and where the engine's read of its outputs holds them (the
+        # recorder reads those values when they are current: no fmi2GetReal of its own)
         self.reads = [(sim.components[c], sim.components[c].vector([columns[j][1] for j in js]),
-                       np.array(js)) for c, js in by_comp.items()]
+                       np.array(js), c, sim.engine.share_outputs(c, [columns[j][1] for j in js]))
+                      for c, js in by_comp.items()]
+        self.engine_reads = sim.engine.out_vec
         self.row = np.empty(len(columns))
         self.every, self.windows = sim.experiment.record_every, sim.experiment.windows
         header = ",".join(['"time"'] + [f'"{c}.{v}"' for c, v in columns])
@@ -127,8 +131,11 @@ class CsvRecorder(Observer):
         self.path.write_text("".join(keep))
 
     def record(self, t: float):
-        for comp, vec, js in self.reads:
-            self.row[js] = comp.get(vec)
+        for comp, vec, js, name, shared in self.reads:
+            if shared is not None and comp.is_current(self.engine_reads[name]):
+                self.row[js] = self.engine_reads[name].values[shared]
+            else:
+                self.row[js] = comp.get(vec)
         # repr of plain floats (tolist): the shortest text that reads back to the same double
         self.f.write(",".join(map(repr, [float(t)] + self.row.tolist())) + "\n")
         self.f.flush()

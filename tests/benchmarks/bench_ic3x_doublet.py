@@ -136,6 +136,7 @@ def run(stop: float, shift: bool, fmu_dirs, csv: Path, interval: float | None,
             group.pop("predictor", None)
     with build(sc, results=csv) as sim:
         sim.initialize(self_test=False)
+        kernel = warm_recurrence_kernel()
         stats = instrument(sim.components)
         prof = None
         if profile:
@@ -149,7 +150,19 @@ def run(stop: float, shift: bool, fmu_dirs, csv: Path, interval: float | None,
             prof.disable()
             prof.dump_stats(str(profile))
         empty = empty_call_cost(sim.components["body"])
+    summary["recurrence_kernel_load"] = kernel
     return wall, summary, stats, empty
+
+
+def warm_recurrence_kernel() -> float:
+    """Load the recurrence predictor's compiled fit before the timed run (its first call reads
+    numba's cache: 0.5-0.7 CPU s once per process, which would otherwise land in the master row
+    of whichever run calls it first); returns the clock seconds that took (0 when it was loaded
+    already or numba is not used). A one-time cost of the process, reported beside the rows."""
+    from hsv_cosim.master import acceleration
+    t0 = CLOCK()
+    acceleration.extrapolate_recurrence(np.linspace(0.0, 1.0, 48).reshape(24, 2), 6)
+    return CLOCK() - t0
 
 
 def report(stop, wall, summary, stats, ref, empty, rows=ROWS):
@@ -162,6 +175,8 @@ def report(stop, wall, summary, stats, ref, empty, rows=ROWS):
     what = "CPU" if CLOCK is time.process_time else "wall"
     print(f"{what}: {wall:.1f} s, {wall / stop:.1f} {what} s per simulated s "
           f"({wall / stop / ref:,.0f} reference evaluations per simulated s)")
+    print(f"one-time, before the timed run (not in the rows): the recurrence predictor's "
+          f"compiled fit loaded in {summary.get('recurrence_kernel_load', 0.0):.2f} {what} s")
     print("iterations per window: " + ", ".join(
         f"{g} {n:.2f}" for g, n in summary["mean_iterations"].items()))
     table = defaultdict(float)

@@ -90,6 +90,74 @@ def test_a_csv_recorder_of_ones_own_replaces_the_default(system, test_fmus, tmp_
         np.testing.assert_array_equal(a[name], b[name])
 
 
+def count_gets(sim) -> dict:
+    """Wrap every component's ``get`` with a counter (calls per component)."""
+    calls = {name: 0 for name in sim.components}
+    for name, comp in sim.components.items():
+        def get(vec, _get=comp.get, _name=name):
+            calls[_name] += 1
+            return _get(vec)
+        comp.get = get
+    return calls
+
+
+def test_the_recorder_reads_the_engines_outputs_instead_of_calling_again(system, test_fmus,
+                                                                           tmp_path,
+                                                                           monkeypatch):
+    """The recorder takes its columns from the engine's own read of each FMU's outputs when
+    that read is current (variables that are not signals, m2.x and m2.v, join it): the same
+    file, bit for bit, as a recorder that reads every FMU itself, with one fmi2GetReal per
+    recorded FMU and record fewer (iterated with rollback: the read after the converged pass
+    is the current one, the restored states of the passes before are not)."""
+    outputs = ["m2.x", "m1.x", "m2.F", "m1.v", "m2.v"]
+
+    def history(tag):
+        csv = tmp_path / f"{tag}.csv"
+        with two_mass(system, test_fmus, implicit(),
+                      observers=[CsvRecorder(csv, outputs=outputs)]) as sim:
+            sim.initialize()
+            calls = count_gets(sim)
+            summary = sim.run()
+        return csv.read_bytes(), calls, summary["windows"]
+
+    shared, calls_shared, windows = history("shared")
+    from hsv_cosim.master.coupling import Engine
+    monkeypatch.setattr(Engine, "share_outputs", lambda self, name, variables: None)
+    own, calls_own, _ = history("own")
+    assert shared == own
+    assert shared.count(b"\n") == windows + 2  # header, the start, every window
+    # every record after the start saves one call per FMU (the start's record follows the
+    # FMUs' state self-test, which leaves the engine's reads of the settling stale)
+    assert {n: calls_own[n] - calls_shared[n] for n in calls_own} == {"m1": windows,
+                                                                      "m2": windows}
+
+
+def test_a_recorder_reads_for_itself_when_the_engines_read_is_not_current(system, test_fmus,
+                                                                          tmp_path):
+    """After a step and a state restore the engine's last read is stale (the wrapper cannot
+    know that the restored state is the one it read): the recorder calls the FMU itself, and
+    the row is what the FMU holds."""
+    import io
+    csv = tmp_path / "r.csv"
+    rec = CsvRecorder(csv, outputs=["m2.x", "m2.F"])
+    with two_mass(system, test_fmus, implicit(), observers=[rec]) as sim:
+        sim.initialize()
+        sim.run(until_windows=3)
+        comp, vec = sim.components["m2"], sim.engine.out_vec["m2"]
+        assert comp.is_current(vec)
+        state = comp.get_state()
+        comp.do_step(sim.time, 0.05)  # moves the FMU on: the engine's read is stale
+        comp.set_state(state)
+        comp.free_state(state)
+        assert not comp.is_current(vec)
+        before = vec.values.copy()
+        vec.values[:] = np.nan  # a stale read the recorder must not use
+        rec.f = io.StringIO()  # the run closed the file
+        rec.record(sim.time)
+        assert np.isfinite(rec.row).all()
+        np.testing.assert_array_equal(rec.row[[1]], before[[0]])  # m2.F: the same state
+
+
 class Exploding(Observer):
     def window_done(self, sim, t, stats):
         if sim.k == 5:
