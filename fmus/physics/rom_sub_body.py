@@ -248,6 +248,7 @@ class SubBodyModel:
         UMU = np.asarray(self.U.T @ (self.M_uu @ self.U))
         M_G = self._Mr_r + M_ru_U.T + UMU
         self.M_G = 0.5 * (M_G + M_G.T)
+        self._neg_M_G = -self.M_G   # the step's -M_G x_r'' (negation is exact)
         self._h1 = {}
         self._h34 = {}
         self._kfac = None
@@ -612,34 +613,56 @@ def sub_body_advance(model: SubBodyModel, state: SubBodyState, f_next, x_r_next,
 
 
 def _advance(model, state, f1, xr1, v1, form, fr1, levelwise=False):
-    """:func:`sub_body_advance`, also with ``stiffness_levels="levelwise"``."""
+    """:func:`sub_body_advance`, also with ``stiffness_levels="levelwise"``.
+
+    Written for its per-call cost (the FMUs step it thousands of times per simulated second):
+    ``ndarray.dot`` instead of ``@`` (the same BLAS call on the same operands, so the same
+    bits, without the matmul ufunc's dispatch), sums formed in place in their first
+    temporary, and the external root load averaged only by the form that uses it; every
+    value is the same operation in the same order as (2.106)-(2.118) written out
+    (tests/physics/test_structural_rom.py compares to the bit)."""
     h = state.dt
     d0, dm1 = state.d, state.d_prev
     mh2, H3, H4 = model.three_level_matrices(h)
     a_r = second_difference(xr1, state.x_r, state.x_r_prev, h)              # (2.111)
-    Ga = model.G @ a_r
-    H2 = (f1 + state.f + state.f_prev) / 3.0 + Ga                           # (2.114)
+    Ga = model.G.dot(a_r)
+    rhs = f1 + state.f                                                      # (2.114)
+    rhs += state.f_prev
+    rhs /= 3.0
+    rhs += Ga
     if not levelwise:
-        rhs = H2 + H3 @ d0 + H4 @ dm1                                       # (2.115-2.116)
+        rhs += H3.dot(d0)                                                   # (2.115-2.116)
+        rhs += H4.dot(dm1)
     else:
-        rhs = H2 + mh2 @ (2.0 * d0 - dm1) - (state.g + state.g_prev) / 3.0
-    rhs = rhs + model._c_step @ dm1 / (2.0 * h)     # damping c d' with the central difference
+        rhs += mh2.dot(2.0 * d0 - dm1)
+        rhs -= (state.g + state.g_prev) / 3.0
+    damp = model._c_step.dot(dm1)   # damping c d' with the central difference
+    damp /= 2.0 * h
+    rhs += damp
     qs = model.quasi_static
     if qs is not None:      # the condensed modes' static rows (SubBodyModel.with_quasi_static)
         rhs[qs] = (f1[qs] + Ga[qs]) / 3.0
     d1 = _solve(model.h1_factor(h), rhs)                                     # (2.112)
     d_ddot_c = second_difference(d1, d0, dm1, h)                             # (2.107)
     # (2.118): -M_ru x_u'' - K_ru x_u(avg) [- M_rr x_r'' - K_rr x_r(avg)], x_u = U x_r + Phi d
-    xr_avg = (xr1 + state.x_r + state.x_r_prev) / 3.0
-    d_avg = (d1 + d0 + dm1) / 3.0
+    xr_avg = xr1 + state.x_r
+    xr_avg += state.x_r_prev
+    xr_avg /= 3.0
     zero = _ZEROS.get(model.n_r)
     if zero is None:
         zero = _ZEROS[model.n_r] = _read_only(np.zeros(model.n_r))[0]
     fr1 = zero if fr1 is None else fr1
     fr0 = zero if state.f_r is None else state.f_r
-    frm1 = zero if state.f_r_prev is None else state.f_r_prev
-    F_r = _interface_force(model, form, a_r, d_ddot_c, xr_avg, d_avg, (fr1 + fr0 + frm1) / 3.0)
-    new = SubBodyState(state.t + h, h, d1, d0, f1, state.f, model.k_uu @ d1, state.g,
+    if form == "seed":   # each form averages only the levels it uses
+        d_avg, fr_avg = d1 + d0, None
+        d_avg += dm1
+        d_avg /= 3.0
+    else:
+        d_avg, fr_avg = None, fr1 + fr0
+        fr_avg += zero if state.f_r_prev is None else state.f_r_prev
+        fr_avg /= 3.0
+    F_r = _interface_force(model, form, a_r, d_ddot_c, xr_avg, d_avg, fr_avg)
+    new = SubBodyState(state.t + h, h, d1, d0, f1, state.f, model.k_uu.dot(d1), state.g,
                        xr1, state.x_r, v1, fr1, fr0)
     return new, backward_rate(d1, d0, dm1, h), d_ddot_c, F_r
 
@@ -651,12 +674,18 @@ _ZEROS: dict[int, np.ndarray] = {}
 def _interface_force(model: SubBodyModel, form, a_r, d_ddot, xr_avg, d_avg, fr_avg):
     """The interface force at level n from the level-n central differences (root acceleration
     ``a_r``, modal acceleration ``d_ddot``) and three-level averages (``xr_avg``, ``d_avg``, the
-    external root load ``fr_avg``): (2.118) with the root rows (``form == "seed"``) or the
-    reduced system's root row (``"summation"``), as :func:`sub_body_step` documents."""
+    external root load ``fr_avg``): (2.118) with the root rows (``form == "seed"``, which does
+    not read ``fr_avg``) or the reduced system's root row (``"summation"``, which does not read
+    ``d_avg``), as :func:`sub_body_step` documents. ``.dot`` and in-place sums: the values of
+    the expressions written with ``@``, left to right, to the bit (see :func:`_advance`)."""
     if form == "seed":
-        return (-(model._Mr_r @ a_r + model._Mr_d @ d_ddot)
-                - (model._S @ xr_avg + model._Kr_d @ d_avg))
-    return -model.M_G @ a_r + model.G.T @ d_ddot - model._S @ xr_avg + fr_avg
+        return (-(model._Mr_r.dot(a_r) + model._Mr_d.dot(d_ddot))
+                - (model._S.dot(xr_avg) + model._Kr_d.dot(d_avg)))
+    F_r = model._neg_M_G.dot(a_r)       # -M_G x_r'' + G^T d'' - S x_r(avg) + f_r(avg)
+    F_r += model.G.T.dot(d_ddot)
+    F_r -= model._S.dot(xr_avg)
+    F_r += fr_avg
+    return F_r
 
 
 def sub_body_static_interface_force(model: SubBodyModel, d, x_r, *, interface_force="seed",

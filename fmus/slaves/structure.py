@@ -416,6 +416,7 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         self.k_Me = vec("M_ext_root", 3, "input", 0.0, unit="N.m", **_LOAD,
                         description=f"Moment of the external loads about the root point, {own}; "
                                     f"used by interface_force = {SUMMATION}")
+        self.k_FMe = np.concatenate((self.k_Fe, self.k_Me))  # the external root load f_r
         self.k_form = self.integer(
             "interface_force", "parameter", SEED, min=SEED, max=SUMMATION,
             description=f"{SEED} = Klock (2017) (2.118) with the root rows (the loads reach the "
@@ -465,7 +466,7 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         self.k_d0, self.k_ddot0 = _modal_start(self, "d", n)
         self.state = None
         st.qs_models = {}           # quasi_static_above_hz -> the reference model so condensed
-        self.a_r = None             # root acceleration of the last step (for a restart)
+        self.a_r_levels = None      # (x_r(n-1), h) of the last step: its root acceleration
         self.mount = None           # (A, B, hinge axis) of the mounting parameters (_mount)
         self.freeze_interface()
 
@@ -514,14 +515,16 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         """Root motion in the dataset's own axes: x_r = (t, theta), and its rate."""
         A, B, _ = self.mount
         r = self.r
-        x = np.concatenate((A.T @ r[self.k_u], B.T @ r[self.k_th]))
-        v = np.concatenate((A.T @ r[self.k_ud], B.T @ r[self.k_thd]))
+        # .dot: the BLAS call of ``@`` on the same operands (the same bits), without the
+        # matmul ufunc's dispatch (a microsecond per product: the fins step thousands of times)
+        x = np.concatenate((A.T.dot(r[self.k_u]), B.T.dot(r[self.k_th])))
+        v = np.concatenate((A.T.dot(r[self.k_ud]), B.T.dot(r[self.k_thd])))
         return x, v
 
     def initialize(self):
         self.mount = self._mount()
         self.state = None  # the step size is known at the first doStep
-        self.a_r = None
+        self.a_r_levels = None
         self._reset_thermal()
         self._initial_outputs()
 
@@ -555,8 +558,16 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         """(interface_force form of :func:`.rom_sub_body.sub_body_step`, the external root
         load f_root of the summation form or None)."""
         if self.i[self.k_form] == SUMMATION:
-            return "summation", np.concatenate((self.r[self.k_Fe], self.r[self.k_Me]))
+            return "summation", self.r[self.k_FMe]  # F_ext_root, M_ext_root: a new array
         return "seed", None
+
+    def _last_root_acceleration(self, s):
+        """The root acceleration of the last step (2.111) from the levels ``s`` it left, formed
+        only at a restart that needs it (None before the first step)."""
+        if self.a_r_levels is None:
+            return None
+        x_r_prev_prev, h = self.a_r_levels
+        return (s.x_r - 2.0 * s.x_r_prev + x_r_prev_prev) / h ** 2
 
     def do_step(self, current_time, step_size):
         x_r, v_r = self._root()
@@ -578,11 +589,11 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
                 xr0, vr0, ar0 = x_r - step_size * v_r, v_r, None
             else:
                 d0, v0 = s.d, self.r[self.o_ddot].copy()  # second-order rate of the last step
-                xr0, vr0, ar0 = s.x_r, s.x_r_dot, self.a_r
+                xr0, vr0, ar0 = s.x_r, s.x_r_dot, self._last_root_acceleration(s)
             s = sb.sub_body_initial_state(model, step_size, d0=d0, d_dot0=v0, x_r0=xr0,
                                           x_r_dot0=vr0, x_r_ddot0=ar0, f0=f, f_root0=f_root,
                                           t0=current_time)
-        self.a_r = (x_r - 2.0 * s.x_r + s.x_r_prev) / step_size ** 2
+        self.a_r_levels = (s.x_r_prev, step_size)  # its root acceleration, if a restart needs it
         # sub_body_step's arithmetic without its checks (the inputs were checked when set, the
         # outputs are checked after the step) and without the outputs not published here (the
         # thermal load f_T enters f; sub_body_step uses it apart only for F_wb, 2.119)
@@ -600,7 +611,7 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         A, B, hinge = self.mount
         r[self.o_d], r[self.o_ddot] = d, d_dot
         r[o["u"]], r[o["theta"]], r[o["u_dot"]], r[o["theta_dot"]] = x_r[:3], x_r[3:], v_r[:3], v_r[3:]
-        F, M = A @ F_r[:3], B @ F_r[3:]
+        F, M = A.dot(F_r[:3]), B.dot(F_r[3:])  # .dot: as in _root
         r[self.o_F], r[self.o_M] = F, M
-        r[self.o_hinge] = M @ hinge
-        r[self.o_tip] = float(self.static.phi_tip @ d)
+        r[self.o_hinge] = M.dot(hinge)
+        r[self.o_tip] = float(self.static.phi_tip.dot(d))
