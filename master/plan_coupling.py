@@ -198,6 +198,19 @@ class Predictor(str, Enum):
         return None if made is None else made()
 
 
+class IterateOn(str, Enum):
+    """The signals an implicit group's window iterates on (tests for convergence, accelerates
+    and predicts): ``ALL`` every coupling signal; ``TORN`` (Gauss-Seidel groups) only those a
+    member reads before their producer steps in a pass, the tear variables
+    (:mod:`master.tearing`): a signal produced and then read in the same pass is never read at
+    its guess, so its agreement with that guess is no part of convergence. Each torn signal
+    keeps its own convergence measure; a pass accepted with ``TORN`` has every input within its
+    measure of its producer's output (the forward ones exactly), as with ``ALL``."""
+
+    ALL = "all"
+    TORN = "torn"
+
+
 # ---------------------------------------------------------------- the two couplings
 @dataclass(frozen=True)
 class Explicit:
@@ -216,7 +229,8 @@ class Implicit:
     backward-Euler hold); ``end_inputs``: with MEAN, components below the group that take end
     values all the same, because their own scheme averages its input time levels (FMUs that
     declare END in their build annotation need not be listed); ``predictor``: the window's
-    first iterate, :class:`Predictor` (``LINEAR`` saves iterations on a smooth trajectory)."""
+    first iterate, :class:`Predictor` (``LINEAR`` saves iterations on a smooth trajectory);
+    ``iterate_on``: :class:`IterateOn`, every coupling signal or only the torn ones."""
 
     convergence: tuple[Convergence, ...] = (Convergence(),)
     acceleration: NoAcceleration | ConstantRelaxation | Aitken | IQNILS = NoAcceleration()
@@ -224,6 +238,7 @@ class Implicit:
     inputs: InputTiming = InputTiming.MEAN
     end_inputs: tuple[str, ...] = field(default=())
     predictor: Predictor = Predictor.HOLD
+    iterate_on: IterateOn = IterateOn.ALL
 
     def __post_init__(self):
         conv = (self.convergence,) if isinstance(self.convergence, Convergence) else \
@@ -261,6 +276,11 @@ class Implicit:
         except ValueError:
             raise PlanError("Implicit", "predictor", f"= {self.predictor!r}: give "
                             + " or ".join(repr(p.value) for p in Predictor)) from None
+        try:
+            object.__setattr__(self, "iterate_on", IterateOn(self.iterate_on))
+        except ValueError:
+            raise PlanError("Implicit", "iterate_on", f"= {self.iterate_on!r}: give "
+                            + " or ".join(repr(p.value) for p in IterateOn)) from None
 
     def entry_of(self, signal: str) -> int | None:
         """The index of the convergence entry of ``signal`` (``component.variable``): the first

@@ -23,6 +23,8 @@
     predictor = "linear"                  # Predictor.LINEAR: the first iterate extrapolated
                                           # from the last two windows; "recurrence": each
                                           # signal's fitted recurrence; "hold" (the default)
+    iterate_on = "all"                    # IterateOn.ALL; "torn": only the signals a member
+                                          # reads before their producer steps (master.tearing)
     [[plan.groups.aeroelastic.convergence]]   # Convergence(signals, atol, rtol), first match wins
     signals = ["struct*.u_*"]             # patterns of component.variable; "*" every signal
     atol = 1e-5
@@ -49,7 +51,7 @@ ORDERS = {"gauss-seidel": GaussSeidel, "jacobi": Jacobi}
 COUPLINGS = {"explicit": Explicit, "implicit": Implicit}
 GROUP_KEYS = ("members", "order", "coupling", "substeps", "interpolation")
 IMPLICIT_KEYS = ("convergence", "acceleration", "max_iterations", "inputs", "end_inputs",
-                 "predictor")
+                 "predictor", "iterate_on")
 CONVERGENCE_KEYS = ("signals", "atol", "rtol")
 PLAN_KEYS = ("root", "groups", "initial")
 
@@ -252,6 +254,8 @@ def _group_dict(g: Group) -> dict:
             d["end_inputs"] = list(c.end_inputs)
         if c.predictor is not default.predictor:
             d["predictor"] = c.predictor.value
+        if c.iterate_on is not default.iterate_on:
+            d["iterate_on"] = c.iterate_on.value
         d["convergence"] = [{"signals": e.signals[0] if len(e.signals) == 1 else list(e.signals),
                              "atol": e.atol, "rtol": e.rtol} for e in c.convergence]
     return d

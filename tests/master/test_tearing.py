@@ -1,0 +1,90 @@
+"""``iterate_on = "torn"``: an implicit Gauss-Seidel group iterates only on the signals a member
+reads before their producer steps (master.tearing), on the two-mass oscillator of test_coupling
+(m1 then m2: m2's force F is read by m1 at its guess, m1's x and v by m2 after m1 stepped)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hsv_cosim.master.plan import IQNILS, Group, Jacobi
+from hsv_cosim.master.plan_coupling import IterateOn, PlanError, Predictor, Implicit
+from hsv_cosim.master.plan_toml import plan_from_toml, plan_to_dict
+from hsv_cosim.master.tearing import torn_signals
+
+from .test_coupling import LINKS, WEAK, final_state, iterated, simulation
+
+
+def _torn_names(test_fmus, order):
+    plan = iterated(["m1", "m2"], 1e-8, order=order, iterate_on="torn")
+    with simulation(test_fmus, WEAK, 0.1, 1.0, plan=plan) as sim:
+        sim.initialize()
+        eng = sim.engine
+        return (sorted(".".join(eng.signals[k]) for k in torn_signals(eng, eng.plan.root)),
+                sorted(".".join(eng.signals[k]) for k in eng.windows["root"].C))
+
+
+def test_the_torn_signals_are_the_back_edges(test_fmus):
+    """Gauss-Seidel m1, m2: only m2.F is read before its producer steps; Jacobi: every signal
+    is read at its window-start copy."""
+    from hsv_cosim.master.plan import GaussSeidel
+    assert _torn_names(test_fmus, GaussSeidel()) == (["m2.F"], ["m2.F"])
+    everything = ["m1.v", "m1.x", "m2.F"]
+    assert _torn_names(test_fmus, Jacobi()) == (everything, everything)
+
+
+def _run(test_fmus, tol, iterate_on, nested, h=0.05, T=5.0):
+    """The strongly coupled oscillator (IQN-ILS, the recurrence predictor), optionally inside an
+    outer iterated group with a lag fed by x1, as _predicted of test_coupling."""
+    from hsv_cosim.master.component import Component
+    from hsv_cosim.master.ssp import Connection
+    from .test_coupling import STRONG
+    kw = dict(acceleration=IQNILS(reuse=2), max_iterations=200,
+              predictor=Predictor.RECURRENCE, iterate_on=iterate_on)
+    inner = iterated(["m1", "m2"], tol, name="inner" if nested else "root", **kw)
+    extra, links, start = {}, LINKS, {}
+    if nested:
+        extra = {"lag": Component("lag", test_fmus["FirstOrderLag"])}
+        links, start = LINKS + [Connection("m1", "x", "lag", "u")], {"lag": {"tau": 0.2}}
+    plan = iterated([inner, "lag"], tol, **kw) if nested else inner
+    with simulation(test_fmus, STRONG, h, T, plan=plan, links=links, extra=extra,
+                    start_values=start) as sim:
+        sim.initialize()
+        summary = sim.run()
+        return final_state(sim), summary["mean_iterations"]
+
+
+@pytest.mark.parametrize("nested", [False, True], ids=["one-group", "nested"])
+def test_iterating_on_the_torn_signals_saves_iterations_not_accuracy(test_fmus, nested):
+    """Fewer iterations than testing every coupling signal (x and v of m1 are overwritten by m1
+    before m2 reads them, so their guesses never count), and the state within the iteration
+    tolerance of the exact converged solution (every signal iterated to 1e-13): a pass
+    accepted on the torn signals has every input within its measure of its producer's output."""
+    tol = 1e-6
+    exact, _ = _run(test_fmus, 1e-13, "all", nested)
+    every, it_all = _run(test_fmus, tol, "all", nested)
+    torn, it_torn = _run(test_fmus, tol, "torn", nested)
+    print(f"\niterations per window, all {it_all}, torn {it_torn}; |difference| from the exact "
+          f"converged solution: all {np.abs(every - exact).max():.2e}, torn "
+          f"{np.abs(torn - exact).max():.2e}")
+    assert all(it_torn[g] <= it_all[g] for g in it_all)
+    assert sum(it_torn.values()) < sum(it_all.values())
+    # measured: 1.40 against 1.44 iterations per window; nested 1.00 outer and 1.40 inner
+    # against 1.24 and 2.10; the difference from the exact solution 2.2e-8 either way (7e-8
+    # and 1.7e-8 testing every signal), of the tolerance 1e-6
+    scale = max(1.0, np.abs(exact).max())
+    assert np.abs(torn - exact).max() <= tol * scale
+    assert np.abs(every - exact).max() <= tol * scale
+
+
+def test_iterate_on_in_the_plan_and_its_toml():
+    assert Implicit().iterate_on is IterateOn.ALL
+    assert Implicit(iterate_on="torn").iterate_on is IterateOn.TORN
+    with pytest.raises(PlanError, match="iterate_on"):
+        Implicit(iterate_on="forward")
+    table = {"root": "g", "groups": {"g": {"members": ["a", "b"], "coupling": "implicit",
+                                           "iterate_on": "torn"}}}
+    plan = plan_from_toml(table)
+    assert plan.root.coupling.iterate_on is IterateOn.TORN
+    assert plan_to_dict(plan)["groups"]["g"]["iterate_on"] == "torn"
+    assert "iterate_on" not in plan_to_dict(plan_from_toml(
+        {"root": "g", "groups": {"g": {"members": ["a", "b"], "coupling": "implicit"}}}))["groups"]["g"]
