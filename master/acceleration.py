@@ -17,6 +17,7 @@ Bathe & Vierendeels, Comput. Struct. 87 (2009), with optional reuse of past wind
 """
 from __future__ import annotations
 
+import math
 import os
 
 import numpy as np
@@ -107,19 +108,20 @@ def qr2_filter(V: np.ndarray, limit: float) -> tuple[np.ndarray, np.ndarray, np.
     kept: list[int] = []
     for j in range(n):
         v = V[:, j].astype(float, copy=True)
-        norm_v = float(np.sqrt(v @ v))
+        norm_v = math.sqrt(v @ v)  # correctly rounded, as np.sqrt: the same bits, one call less
         k = len(kept)
-        coeff = np.zeros(k)
-        if k:
+        if k:  # the two passes written out (the same products and sums, fewer calls)
             Qk = Q[:, :k]
-            for _ in range(2):
-                c = Qk.T @ v
-                coeff += c
-                v -= Qk @ c
-        norm_orth = float(np.sqrt(v @ v))
+            QkT = Qk.T
+            c = QkT @ v
+            v -= Qk @ c
+            c2 = QkT @ v
+            v -= Qk @ c2
+        norm_orth = math.sqrt(v @ v)
         if norm_v == 0.0 or norm_orth < limit * norm_v or norm_orth == 0.0:
             continue
-        R[:k, k] = coeff
+        if k:
+            R[:k, k] = (c + 0.0) + c2  # the coefficients summed from zero, in pass order
         R[k, k] = norm_orth
         Q[:, k] = v / norm_orth
         kept.append(j)

@@ -119,3 +119,45 @@ def test_the_filter_is_a_plan_option_with_preCICEs_default():
     for bad in (-1e-3, 1.0, float("nan"), "1e-2"):
         with pytest.raises(PlanError, match="IQNILS: filter_limit"):
             IQNILS(filter_limit=bad)
+
+
+def _qr2_reference(V, limit):
+    """The QR2 filter as its docstring states it, written plainly: a loop of two classical
+    Gram-Schmidt passes, the coefficients added to a zero vector, np.sqrt norms (what
+    qr2_filter computed before its calls were cut)."""
+    m, n = V.shape
+    Q, R, kept = np.zeros((m, n)), np.zeros((n, n)), []
+    for j in range(n):
+        v = V[:, j].astype(float, copy=True)
+        norm_v = float(np.sqrt(v @ v))
+        k = len(kept)
+        coeff = np.zeros(k)
+        for _ in range(2 if k else 0):
+            c = Q[:, :k].T @ v
+            coeff += c
+            v -= Q[:, :k] @ c
+        norm_orth = float(np.sqrt(v @ v))
+        if norm_v == 0.0 or norm_orth < limit * norm_v or norm_orth == 0.0:
+            continue
+        R[:k, k], R[k, k], Q[:, k] = coeff, norm_orth, v / norm_orth
+        kept.append(j)
+    k = len(kept)
+    return np.array(kept, dtype=np.intp), Q[:, :k], R[:k, :k]
+
+
+@pytest.mark.parametrize("m, n", [(333, 18), (72, 9), (5, 3), (4, 9)])
+def test_the_filter_equals_its_plain_statement_to_the_bit(m, n):
+    """qr2_filter (its passes written out, math.sqrt) gives the plain loop's kept columns, Q and
+    R bit for bit, signs of zeros included (the doublet's results are compared byte for byte
+    across such changes): random columns with a nearly repeated one, a zero one and a -0.0 one."""
+    rng = np.random.default_rng(m * n)
+    for trial in range(20):
+        V = rng.standard_normal((m, n))
+        V[:, min(3, n - 1)] = V[:, 1] * 1.0001 + 1e-9 * V[:, 0]
+        if trial % 3 == 0:
+            V[:, 0] = 0.0
+        if trial % 4 == 0:
+            V[:, -1] = -0.0
+        for got, want in zip(qr2_filter(V, 1e-2), _qr2_reference(V, 1e-2)):
+            assert got.shape == want.shape
+            assert np.array_equal(got, want) and np.array_equal(np.signbit(got), np.signbit(want))
