@@ -118,10 +118,12 @@ def _copier(t: type):
 _COPIERS: dict[type, object] = {}
 
 
-def _shared_state(d: dict) -> dict:
+def _shared_state(d: dict, out: dict | None = None) -> dict:
     """A state dict of a slave with ``IMMUTABLE_STATE``: its objects shared, its typed stores
-    (written in place by sets and steps) copied."""
-    out = dict(d)
+    (written in place by sets and steps) copied; written into ``out`` (a new dict holding
+    ``d``'s entries already: no second copy of the dict) when given."""
+    if out is None:
+        out = dict(d)
     for k in _STORES:
         out[k] = d[k].copy()
     return out
@@ -141,6 +143,8 @@ class _Plan(NamedTuple):
     fixed: bool            # some are fixed parameters
     lo: np.ndarray | None  # declared limits, None when none is declared
     hi: np.ndarray | None
+    lo_f: np.ndarray | None  # the limits clipped to the finite doubles: a value is finite and
+    hi_f: np.ndarray | None  # within its limits if and only if lo_f <= value <= hi_f
 
 
 class FmuInputError(ValueError):
@@ -407,10 +411,13 @@ class HsvSlave(Fmi2Slave):
             raise FmuInputError(f"value references {list(vrs)} are not all {_KIND_NAMES[kind]} "
                                 f"variables of {type(self).__name__}")
         settable = bool(self._input_mask[arr].all())
-        limited = np.isfinite(self._lo[arr]) | np.isfinite(self._hi[arr])
-        return _Plan(arr, self._idx[arr], settable, bool(self._fixed_mask[arr].any()),
-                     self._lo[arr] if limited.any() else None,
-                     self._hi[arr] if limited.any() else None)
+        lo, hi = self._lo[arr], self._hi[arr]
+        if not (np.isfinite(lo) | np.isfinite(hi)).any():
+            lo = hi = None
+        big = np.finfo(float).max
+        return _Plan(arr, self._idx[arr], settable, bool(self._fixed_mask[arr].any()), lo, hi,
+                     None if lo is None else np.maximum(lo, -big),
+                     None if hi is None else np.minimum(hi, big))
 
     def _check_set(self, plan: _Plan, values: np.ndarray):
         """Refuse setting outputs, non-finite values, values outside declared limits and fixed
@@ -419,8 +426,9 @@ class HsvSlave(Fmi2Slave):
         at rule by rule, in :meth:`_refuse_set`, to name the first variable that breaks the
         first rule."""
         if (not plan.settable or values.shape != plan.vrs.shape
-                or (plan.fixed and self.initialized) or not np.isfinite(values).all()
-                or (plan.lo is not None and ((values < plan.lo) | (values > plan.hi)).any())):
+                or (plan.fixed and self.initialized)
+                or not (np.isfinite(values).all() if plan.lo_f is None  # NaN fails both:
+                        else (values >= plan.lo_f).all() and (values <= plan.hi_f).all())):
             self._refuse_set(plan, values)
 
     def _refuse_set(self, plan: _Plan, values: np.ndarray):
@@ -615,7 +623,7 @@ class HsvSlave(Fmi2Slave):
     def _get_fmu_state(self):
         d = self.__dict__
         if self.IMMUTABLE_STATE:
-            return _shared_state({k: d[k] for k in self._state_attributes()})
+            return _shared_state(d, {k: d[k] for k in self._state_attributes()})
         return {k: _copy_value(d[k]) for k in self._state_attributes()}
 
     def _step_snapshot(self):
