@@ -12,6 +12,8 @@ function wrappers, and its dense output, which a step of a co-simulation does no
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 __all__ = ["integrate_interval", "StepSizeError"]
@@ -29,6 +31,9 @@ _A = np.array([
 _B = np.array([35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84])
 _E = np.array([-71 / 57600, 0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40])
 _STAGES = 6
+# per stage s: the weights _A[s, :s] (views, as the step indexed them) and the node as a float
+_A_ROWS = tuple(_A[s, :s] for s in range(_STAGES))
+_C_F = tuple(float(c) for c in _C)
 _ERROR_EXPONENT = -1 / (4 + 1)   # the embedded error estimate is of order 4
 _SAFETY, _MIN_FACTOR, _MAX_FACTOR = 0.9, 0.2, 10.0
 _EPS = np.finfo(float).eps
@@ -39,7 +44,9 @@ class StepSizeError(RuntimeError):
 
 
 def _rms(x):
-    return np.linalg.norm(x) / x.size ** 0.5
+    """RMS of a real vector: ``np.linalg.norm(x) / sqrt(n)``, with norm's own arithmetic
+    (``sqrt(x.dot(x))``, the same bits) without its dispatch."""
+    return math.sqrt(x.dot(x)) / x.size ** 0.5
 
 
 def initial_step(fun, t0, y0, t_bound, f0, rtol, atol):
@@ -65,8 +72,8 @@ def _rk_step(fun, t, y, f, h, K):
     """One Dormand-Prince step of ``h`` from (t, y) with f = fun(t, y); stages into ``K``."""
     K[0] = f
     for s in range(1, _STAGES):
-        dy = np.dot(K[:s].T, _A[s, :s]) * h
-        K[s] = fun(t + _C[s] * h, y + dy)
+        dy = np.dot(K[:s].T, _A_ROWS[s]) * h
+        K[s] = fun(t + _C_F[s] * h, y + dy)
     y_new = y + h * np.dot(K[:-1].T, _B)
     f_new = fun(t + h, y_new)
     K[-1] = f_new
@@ -90,7 +97,7 @@ def integrate_interval(fun, t, y, t_bound, *, rtol, atol, first_step=None, max_s
     K = np.empty((_STAGES + 1, y.size))
     n = 0
     while True:
-        min_step = 10 * np.abs(np.nextafter(t, np.inf) - t)
+        min_step = 10 * abs(math.nextafter(t, math.inf) - t)
         if h_abs < min_step:
             h_abs = min_step
         rejected = False

@@ -119,8 +119,8 @@ def _make_rhs(earth, mass, inertia, inertia_inv, force_body, moment_body):
     kJ2 = 1.5 * float(e.J2) * e.a * e.a
     g0 = float(e.g0)
     im = 1.0 / float(mass)
-    fx, fy, fz = (float(c) * im for c in np.asarray(force_body, dtype=float).ravel())
-    mx, my, mz = (float(c) for c in np.asarray(moment_body, dtype=float).ravel())
+    fx, fy, fz = (c * im for c in np.asarray(force_body, dtype=float).ravel().tolist())
+    mx, my, mz = np.asarray(moment_body, dtype=float).ravel().tolist()
     (j11, j12, j13), (j21, j22, j23), (j31, j32, j33) = np.asarray(inertia, dtype=float).reshape(3, 3).tolist()
     if inertia_inv is None:
         inertia_inv = inertia_inverse(inertia)
@@ -254,7 +254,7 @@ def integrate(y, t, h, earth, mass, inertia, force_body, moment_body, rtol=1e-9,
                                          first_step=first_step, max_steps=max_steps)
     y_new = y_new.copy()
     q = y_new[QUATERNION]
-    y_new[QUATERNION] = q / math.sqrt(float(q @ q))
+    y_new[QUATERNION] = q / math.sqrt(float(q.dot(q)))
     return y_new, h_abs, n
 
 
@@ -359,7 +359,7 @@ def outputs(y, earth, mass, inertia, force_body, moment_body, inertia_inv=None):
     fb = np.asarray(force_body, dtype=float).ravel()
     mb = np.asarray(moment_body, dtype=float).ravel()
     im = 1.0 / float(mass)
-    sfx, sfy, sfz = (float(c) * im for c in fb)
+    sfx, sfy, sfz = (c * im for c in fb.tolist())
     gx, gy, gz = _gravity_scalar(e, x, yy, z)
     gbx = c11 * gx + c21 * gy + c31 * gz
     gby = c12 * gx + c22 * gy + c32 * gz
@@ -372,8 +372,8 @@ def outputs(y, earth, mass, inertia, force_body, moment_body, inertia_inv=None):
     hy = j21 * p + j22 * q + j23 * r
     hz = j31 * p + j32 * q + j33 * r
     mx, my, mz = mb.tolist()
-    omega_dot = np.asarray(inertia_inv, dtype=float).reshape(3, 3) @ np.array(
-        (mx - (q * hz - r * hy), my - (r * hx - p * hz), mz - (p * hy - q * hx)))
+    omega_dot = np.asarray(inertia_inv, dtype=float).reshape(3, 3).dot(np.array(
+        (mx - (q * hz - r * hy), my - (r * hx - p * hz), mz - (p * hy - q * hx))))
 
     atm = us1976(alt)
     a_sound = float(atm.a)

@@ -62,6 +62,7 @@ __all__ = [
     "FreeBodyState", "free_body_initial_state", "free_body_step", "free_body_acceleration",
     "free_body_energy", "free_body_propagator", "modal_damping",
     "FreeBodyLevels", "free_body_levels_initial", "free_body_three_level_step",
+    "free_body_three_level_advance",
     "free_body_levels_energy",
 ]
 
@@ -360,30 +361,44 @@ def free_body_three_level_step(state: FreeBodyLevels, f_next, k, *, c=None, f_ce
     Returns ``(levels at n+1, eta'(n+1))``, the rate by the second-order backward difference.
     """
     n = state.n_modes
-    h = state.dt
     f1 = as_vector("f_next", f_next, n)
     fc = np.zeros(n) if f_centred is None else as_vector("f_centred", f_centred, n)
-    e0, em1 = state.eta, state.eta_prev
     if np.ndim(k) == 1 and (c is None or np.ndim(c) == 1):
+        k = as_vector("k", k, n)
+        c = np.zeros(n) if c is None else as_vector("c", c, n)
+    else:
+        k = as_square("k", k, n)
+        c = np.zeros((n, n)) if c is None else as_square("c", c, n)
+    new, rate = free_body_three_level_advance(state, f1, k, c, fc)
+    if not np.isfinite(new.eta).all():
+        raise ValueError("the step produced non-finite modal coordinates (check the inputs)")
+    # the public step's levels own their arrays (free_body_three_level_advance shares them)
+    return FreeBodyLevels(new.t, new.dt, new.eta, state.eta.copy(), new.f, state.f.copy()), rate
+
+
+def free_body_three_level_advance(state: FreeBodyLevels, f1, k, c, fc):
+    """The arithmetic of :func:`free_body_three_level_step` without its argument checks, for a
+    caller whose arguments are finite float arrays of the right shapes already (an FMU's
+    inputs, checked when set; its outputs are checked after the step): ``f1``, ``fc`` (n,),
+    ``k``, ``c`` both (n,) (diagonal) or both (n, n). ``f1`` becomes the new level's load and
+    the new levels share level n's arrays with ``state`` (levels are never changed in place).
+    Returns ``(levels at n+1, eta'(n+1))``, the values of the checked step to the bit."""
+    h = state.dt
+    e0, em1 = state.eta, state.eta_prev
+    if k.ndim == 1:
         # diagonal k and c (the modal model at its reference state): the dense form below with
         # its products by diagonal matrices done elementwise, H1 diagonal; the same values to
         # the bit (a product's sum of exact zeros adds nothing, LAPACK's solve of a diagonal
         # system divides: tests/physics/test_structural_rom.py), without the (n, n) arrays
-        kd = as_vector("k", k, n)
-        cd = np.zeros(n) if c is None else as_vector("c", c, n)
         rhs = ((f1 + state.f + state.f_prev) / 3.0 + fc + (2.0 * e0 - em1) / (h * h)
-               + cd * em1 / (2.0 * h) - kd * (e0 + em1) / 3.0)
-        e1 = rhs / (1.0 / (h * h) + cd / (2.0 * h) + kd / 3.0)
+               + c * em1 / (2.0 * h) - k * (e0 + em1) / 3.0)
+        e1 = rhs / (1.0 / (h * h) + c / (2.0 * h) + k / 3.0)
     else:
-        K = as_square("k", k, n)
-        C = np.zeros((n, n)) if c is None else as_square("c", c, n)
-        H1 = np.eye(n) / (h * h) + C / (2.0 * h) + K / 3.0
+        H1 = np.eye(k.shape[0]) / (h * h) + c / (2.0 * h) + k / 3.0
         rhs = ((f1 + state.f + state.f_prev) / 3.0 + fc + (2.0 * e0 - em1) / (h * h)
-               + C @ em1 / (2.0 * h) - K @ (e0 + em1) / 3.0)
+               + c @ em1 / (2.0 * h) - k @ (e0 + em1) / 3.0)
         e1 = np.linalg.solve(H1, rhs)
-    if not np.isfinite(e1).all():
-        raise ValueError("the step produced non-finite modal coordinates (check the inputs)")
-    new = FreeBodyLevels(state.t + h, h, e1, e0.copy(), f1, state.f.copy())
+    new = FreeBodyLevels(state.t + h, h, e1, e0, f1, state.f)
     return new, backward_rate(e1, e0, em1, h)
 
 

@@ -11,6 +11,8 @@ centre of gravity: F = sum F_k, M = sum (M_k + r_k x F_k).
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..physics import rigid_body
@@ -30,7 +32,17 @@ def _cross(a, b):
     its axis handling (a third of the step's cost)."""
     a0, a1, a2 = a[:, 0], a[:, 1], a[:, 2]
     b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
-    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=1)
+    out = np.empty(a.shape)  # the columns written in place: np.stack's values, not its cost
+    out[:, 0] = a1 * b2 - a2 * b1
+    out[:, 1] = a2 * b0 - a0 * b2
+    out[:, 2] = a0 * b1 - a1 * b0
+    return out
+
+
+def _norm(v):
+    """Euclidean norm of a real vector: np.linalg.norm's arithmetic, ``sqrt(v.dot(v))``
+    (the same bits), without its dispatch."""
+    return math.sqrt(v.dot(v))
 
 
 class SixDofBody(HsvSlave):
@@ -193,13 +205,13 @@ class SixDofBody(HsvSlave):
 
     def do_step(self, current_time, step_size):
         F, M = self._loads()
-        accel = float(np.linalg.norm(F)) / self.mass
+        accel = _norm(F) / self.mass
         if not accel <= ACCEL_MAX:
             raise FmuInputError(f"the load ports' total force |F| = {float(np.linalg.norm(F))!r} N "
                                 f"on mass {self.mass!r} kg is a specific force of {accel!r} m/s2, "
                                 f"above the limit {ACCEL_MAX!r} m/s2 (1e5 g): caused by input "
                                 f"{self.suspects()}")
-        alpha = float(np.linalg.norm(self.inertia_inv @ M))
+        alpha = _norm(self.inertia_inv.dot(M))
         if not alpha <= ALPHA_MAX:
             raise FmuInputError(f"the load ports' total moment {M.tolist()} N.m gives an angular "
                                 f"acceleration of {alpha!r} rad/s2, above the limit "

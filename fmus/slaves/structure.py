@@ -233,6 +233,7 @@ class FreeBodyStructure(ThermalCoordinates, HsvSlave):
         st = self.static
         st.omega, st.zeta = d.omega, d.zeta
         st.damping = fb.modal_damping(st.omega, st.zeta)  # at the reference frequencies
+        st.damping_matrix = np.diag(st.damping)           # with a thermal (dense) k(c)
         st.psi = d.attachment_shapes  # (attachment, 6, mode)
         st.att_names = [str(a) for a in d.attachment_names]
         n, na = len(st.omega), len(st.att_names)
@@ -353,7 +354,10 @@ class FreeBodyStructure(ThermalCoordinates, HsvSlave):
             # (re)start the levels from the current state: they must be equally spaced
             lv = fb.free_body_levels_initial(s.eta, step_size, w2, eta_dot0=s.eta_dot, c=c,
                                              f0=Q, f_centred0=F_c, t0=current_time)
-        self.levels, eta_dot = fb.free_body_three_level_step(lv, Q, w2, c=c, f_centred=F_c)
+        # the step's arithmetic without its argument checks (the inputs were checked when set,
+        # the outputs are checked after the step); a dense k(c) takes the dense damping
+        self.levels, eta_dot = fb.free_body_three_level_advance(
+            lv, Q, w2, c if w2.ndim == 1 else st.damping_matrix, F_c)
         s = self.state = fb.FreeBodyState(lv.t + step_size, self.levels.eta.copy(), eta_dot,
                                           Q + F_c)
         self._outputs(s.eta, s.eta_dot)
