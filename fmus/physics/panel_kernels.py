@@ -188,6 +188,15 @@ def _upstream(mach: float, gamma: float) -> np.ndarray:
     return out
 
 
+@lru_cache(maxsize=4)
+def _nu_table(gamma: float) -> np.ndarray:
+    """The compiled kernels' start table of the inverse Prandtl-Meyer function, a function of
+    gamma alone (``panel_kernels_numba.nu_table``, 0.2 ms to build; read-only)."""
+    out = _kernels().nu_table(float(gamma))
+    out.flags.writeable = False  # shared by the cache
+    return out
+
+
 def upstream_state(mach: float, gamma: float) -> np.ndarray:
     """What the per-panel solution needs of the freestream alone: theta_max, beta_max of the
     attached shock (2.13)-(2.17), nu(M1) (2.29), nu_max, theta_min (2.28) and the modified
@@ -222,7 +231,7 @@ def loads(vertices: np.ndarray, triangles: np.ndarray, *, mach: float, p_inf: fl
         kernels.surface_loads, x, np.ascontiguousarray(triangles), vel,
         pa.wind_axes(alpha, beta)[0], 1.0 / a_inf, np.asarray(ref_point, dtype=float),
         int(method), float(mach), float(gamma), float(p_inf), upstream_state(mach, gamma),
-        centroids, normals, areas, p, T, M, regime, f)
+        _nu_table(float(gamma)), centroids, normals, areas, p, T, M, regime, f)
     return pa.Loads(force, moment, f, p, T, M, regime, pa.PanelGeometry(centroids, normals, areas))
 
 

@@ -6,7 +6,13 @@ shock-expansion solution of seed Table 2.1, (2.13)-(2.34)) and :mod:`.piston_the
 unsteady correction (2.40)-(2.42), piston theory (2.38)). The same formulas, written per panel
 (a scalar loop instead of gathered index sets), so results agree with numpy's to round-off,
 ``fastmath`` off. What depends on the freestream alone (theta_max, beta_max, nu(M1), nu_max,
-the Newtonian Cp_max) comes in precomputed by the numpy code.
+the Newtonian Cp_max) comes in precomputed by the numpy code. Two roots are started from
+tables instead of per-panel closed forms and bounds (issue 13: the two regimes were 70 % of
+the body's kernel time): the weak-shock angle from a table of the call's freestream
+(:func:`weak_table`, polished by the same Newton iteration), the inverse Prandtl-Meyer
+function from one of gamma (:func:`nu_table`, the same Halley iteration and stop test); the
+roots are the same to rounding (to their conditioning, and better than the closed form within
+1e-6 of theta_max), at a third and a half of the cost per panel.
 
 :func:`surface_loads` runs in parallel (``prange`` over chunks of panels) with results
 independent of the number of threads: per-panel values are computed alone, the force and moment
@@ -32,6 +38,7 @@ _PARALLEL = dict(_JIT, parallel=True)
 #: added serially in chunk order, so results are the same bits for any number of threads
 CHUNK = 256
 _HALF_PI = 0.5 * math.pi
+_THIRD = 1.0 / 3.0
 # the method and regime codes of panel_aero and gas_dynamics
 NEWTONIAN, SHOCK_EXPANSION, PISTON = 0, 1, 2
 DETACHED, OBLIQUE, EXPANSION, SEPARATED = 0, 1, 2, 3
@@ -75,20 +82,15 @@ def _weak_sin2beta(m, theta, g, x_max):
 
 
 @numba.njit(**_JIT)
-def _inverse_nu(nu, g):
-    """Mach number of Prandtl-Meyer angle ``nu``: the Halley iteration on tan(Mach angle) of
-    ``gas_dynamics._inverse_nu_kernel``, per panel (its stop test per panel)."""
+def _tan_mach_angle(nu, g, t, first):
+    """t = tan(Mach angle) at Prandtl-Meyer angle ``nu`` (0 < nu < nu_max): the Halley
+    iteration of ``gas_dynamics._inverse_nu_kernel`` from ``t`` (raised to its lower bound
+    t_lo), its stop test per panel from iteration ``first`` (0-based) on."""
     k2 = (g + 1.0) / (g - 1.0)
     k = math.sqrt(k2)
-    nu_max = _HALF_PI * (k - 1.0)
-    if nu <= 1e-30:
-        return 1.0
-    if nu >= nu_max:
-        return math.inf
     inv_k2m1 = 1.0 / (k2 - 1.0)
-    u_bound = min(np.cbrt(nu * (3.0 * k2 * inv_k2m1)), _HALF_PI)
-    t_lo = (nu_max - nu) * inv_k2m1
-    t = max(t_lo, math.cos(u_bound) / math.sin(u_bound))
+    t_lo = (_HALF_PI * (k - 1.0) - nu) * inv_k2m1
+    t = max(t, t_lo)
     for it in range(12):
         t2 = t * t
         a = k2 * t2 + 1.0
@@ -97,8 +99,66 @@ def _inverse_nu(nu, g):
         den = max(1.0 - q * t * (k2 * b + a), 0.5)
         step = q * a * b / den
         t = max(t + step, t_lo)
-        if it >= 2 and not abs(step) > 1e-11 * t * b:
+        if it >= first and not abs(step) > 1e-11 * t * b:
             break
+    return t
+
+
+@numba.njit(**_JIT)
+def _tan_start(nu, g):
+    """The start of ``gas_dynamics._inverse_nu_kernel``: cot of the Mach-angle bound (the
+    tangent bound t_lo is applied by :func:`_tan_mach_angle`)."""
+    k2 = (g + 1.0) / (g - 1.0)
+    u_bound = min(np.cbrt(nu * (3.0 * k2 / (k2 - 1.0))), _HALF_PI)
+    return math.cos(u_bound) / math.sin(u_bound)
+
+
+@numba.njit(**_JIT)
+def _inverse_nu(nu, g):
+    """Mach number of Prandtl-Meyer angle ``nu``: the Halley iteration on tan(Mach angle) of
+    ``gas_dynamics._inverse_nu_kernel``, per panel (its start, its stop test per panel)."""
+    nu_max = _HALF_PI * (math.sqrt((g + 1.0) / (g - 1.0)) - 1.0)
+    if nu <= 1e-30:
+        return 1.0
+    if nu >= nu_max:
+        return math.inf
+    t = _tan_mach_angle(nu, g, _tan_start(nu, g), 2)
+    return math.sqrt(1.0 + t * t) / t
+
+
+#: nodes of the per-gamma table of the inverse Prandtl-Meyer function (:func:`nu_table`):
+#: with 1024 its cubic interpolation starts the Halley iteration within 1e-11 (its stop test)
+#: for about two panels in three, within 3e-7 everywhere (measured for gamma 1.01-1.67)
+NU_NODES = 1024
+
+
+@numba.njit(**_JIT)
+def nu_table(g):
+    """y = 1/(1 + tan(Mach angle)) at Prandtl-Meyer angles nu_j = z_j^3, z_j uniform on
+    [0, nu_max^(1/3)] (:func:`_inverse_nu`'s converged iteration): y is smooth in z at both
+    ends (tan(pi/2 - mu) grows like z from nu = 0, tan(mu) vanishes like nu_max - nu), 0 at
+    nu = 0, 1 at nu_max. A function of gamma alone: built once per gamma (some 0.2 ms)."""
+    tab = np.empty(NU_NODES)
+    z_max = np.cbrt(_HALF_PI * (math.sqrt((g + 1.0) / (g - 1.0)) - 1.0))
+    tab[0], tab[NU_NODES - 1] = 0.0, 1.0
+    for j in range(1, NU_NODES - 1):
+        nu = (z_max * (j / (NU_NODES - 1))) ** 3
+        tab[j] = 1.0 / (1.0 + _tan_mach_angle(nu, g, _tan_start(nu, g), 2))
+    return tab
+
+
+@numba.njit(**_JIT)
+def _inverse_nu_from_table(nu, g, nu_max, tab, inv_h):
+    """:func:`_inverse_nu` started from the cubic of :func:`nu_table` at nu^(1/3) (``inv_h``:
+    nodes per unit of it) instead of the bounds, stopped by the same test from the first step
+    on: one Halley step (two atan2) for most panels instead of four, the same root to
+    rounding (its error after the stop test is far below it, as before)."""
+    if nu <= 1e-30:
+        return 1.0
+    if nu >= nu_max:
+        return math.inf
+    y = _cubic(tab, np.cbrt(nu) * inv_h)
+    t = _tan_mach_angle(nu, g, (1.0 - y) / y if y > 0.0 else _tan_start(nu, g), 0)
     return math.sqrt(1.0 + t * t) / t
 
 
@@ -113,31 +173,110 @@ def _shock_state(m, x, g):
     return p21, t21, math.sqrt(m2n2 + m * m * (1.0 - x) / t21)
 
 
+#: nodes of the per-call table of the weak-shock root (:func:`weak_table`): its cubic starts
+#: the Newton steps within 1e-6 relative at M 6 (1e-10 at M 1.5, 1e-4 at M 30), two steps
+#: bring that to rounding, a third or fourth where the second was above 1e-9 (high Mach
+#: numbers); 128 nodes cost some 15 us per call (tests/physics/test_panel_kernels_tables.py)
+WEAK_NODES = 128
+
+
 @numba.njit(**_JIT)
-def _steady_panel(m, th, g, theta_max, beta_max, nu1, nu_max, theta_min):
-    """(p2/p_inf, T2/T_inf, M2, regime) of one panel, seed Table 2.1."""
+def weak_table(m, g, theta_max, x_max):
+    """sin^2 of the weak-shock wave angle (:func:`_weak_sin2beta`) at WEAK_NODES inclinations
+    theta_j = theta_max - u_j^2, u_j uniform on [0, sqrt(theta_max)]: in u the root is smooth
+    up to theta_max (X_max - X grows like sqrt(theta_max - theta) there, so like u). The same
+    freestream for every panel of a call: one table per call, some 30 us."""
+    tab = np.empty(WEAK_NODES)
+    u_max = math.sqrt(theta_max)
+    tab[:] = x_max  # [0]: the double root at theta_max, where the closed form is least accurate
+    if theta_max <= 0.0:  # M = 1: no attached shock, no panel asks
+        return tab
+    for j in range(1, WEAK_NODES):
+        u = u_max * (j / (WEAK_NODES - 1))
+        tab[j] = _weak_sin2beta(m, theta_max - u * u, g, x_max)
+    return tab
+
+
+@numba.njit(**_JIT)
+def _cubic(tab, r):
+    """The cubic through the four nodes of ``tab`` (unit spacing) around ``r`` (in node units),
+    Lagrange's form."""
+    j = min(max(int(r) - 1, 0), tab.shape[0] - 4)
+    r -= j
+    a, b, c = r - 1.0, r - 2.0, r - 3.0
+    return 0.5 * (c * (r * b * tab[j + 1] - a * b * tab[j] * _THIRD)
+                  - r * a * (c * tab[j + 2] - b * tab[j + 3] * _THIRD))
+
+
+@numba.njit(**_JIT)
+def _weak_from_table(m, s, th, g, theta_max, x_max, tab, inv_h):
+    """sin^2 of the weak-shock wave angle at inclination ``th`` (``s`` = sin th): the cubic of
+    :func:`weak_table` at u = sqrt(theta_max - th), then two Newton steps on F(X) of
+    ``gas_dynamics._weak_sin2beta_kernel`` (the same function, root and clipping to [1/M^2,
+    x_max]), each f / f' written as A v / B with v = sqrt(X (1 - X)), A = X f and B = X^2
+    sqrt((1 - X)/X) f' (one division and one square root per step instead of three and one),
+    kept inside the bracket of the root that the signs of f give (bisection where a step would
+    leave it), and further steps while the last one was above 1e-9 relative (high Mach
+    numbers; near theta_max, where the weak and strong roots merge and Newton converges only
+    linearly). The closed form's acos, cos and sin are not needed per panel: 2-3 times cheaper;
+    the root solves the theta-beta-M relation to rounding up to theta_max (the closed form with
+    two Newton steps misses it by up to 0.2 rad within 1e-6 relative of theta_max) and equals
+    the closed form's to its conditioning below that (tests/physics/test_panel_kernels_tables.py)."""
+    m2 = m * m
+    lo, hi = 1.0 / m2, x_max  # a bracket of the root: F < 0 at 1/M^2, F >= 0 at x_max
+    x = min(max(_cubic(tab, math.sqrt(max(theta_max - th, 0.0)) * inv_h), lo), hi)
+    tt = s / math.sqrt(1.0 - s * s)
+    gp1 = g + 1.0
+    for it in range(40):
+        v = math.sqrt(x * (1.0 - x))
+        mx1 = m2 * x - 1.0
+        a = 2.0 * v * mx1 - x * tt * (m2 * (gp1 - 2.0 * x) + 2.0)
+        b = 2.0 * m2 * x * ((1.0 - x) + tt * v) - mx1
+        if a < 0.0:
+            lo = x
+        else:
+            hi = x
+        x_new = x - a * v / b if b > 0.0 else 0.5 * (lo + hi)  # b > 0 where f' > 0
+        if not lo <= x_new <= hi:  # never off the bracket (at the double root near theta_max)
+            x_new = 0.5 * (lo + hi)
+        step = x_new - x
+        x = x_new
+        if it >= 1 and not abs(step) > 1e-9 * x:
+            break
+    return x
+
+
+@numba.njit(**_JIT)
+def _steady_panel(m, th, s, g, theta_max, beta_max, nu1, nu_max, theta_min, weak, inv_h,
+                  nu_tab, nu_inv_h):
+    """(p2/p_inf, T2/T_inf, M2, regime) of one panel at inclination ``th`` (``s`` = sin th),
+    seed Table 2.1; ``weak``, ``inv_h``: :func:`weak_table` and its nodes per unit u;
+    ``nu_tab``, ``nu_inv_h``: :func:`nu_table` and its nodes per unit nu^(1/3)."""
     if th < theta_min:
         return 0.0, 0.0, math.inf, SEPARATED
     if th > theta_max:  # (2.18), denominator pi/2 - theta_max (see gas_dynamics)
         b_de = beta_max + (th - theta_max) * (_HALF_PI - beta_max) / (_HALF_PI - theta_max)
-        s = math.sin(b_de)
-        p, t, m2 = _shock_state(m, s * s, g)
+        sb = math.sin(b_de)
+        p, t, m2 = _shock_state(m, sb * sb, g)
         return p, t, m2, DETACHED
     if th > 0.0:
         sb = math.sin(beta_max)
-        p, t, m2 = _shock_state(m, _weak_sin2beta(m, th, g, sb * sb), g)
+        p, t, m2 = _shock_state(m, _weak_from_table(m, s, th, g, theta_max, sb * sb, weak,
+                                                    inv_h), g)
         return p, t, m2, OBLIQUE
-    m2 = _inverse_nu(min(nu1 - th, nu_max), g)  # (2.31), then (2.32)-(2.34)
-    t21 = (1.0 + 0.5 * (g - 1.0) * m * m) / (1.0 + 0.5 * (g - 1.0) * m2 * m2)
+    m2 = _inverse_nu_from_table(min(nu1 - th, nu_max), g, nu_max, nu_tab, nu_inv_h)  # (2.31)
+    t21 = (1.0 + 0.5 * (g - 1.0) * m * m) / (1.0 + 0.5 * (g - 1.0) * m2 * m2)  # (2.32)-(2.34)
     return t21 ** (g / (g - 1.0)), t21, m2, EXPANSION
 
 
 @numba.njit(inline="always", **_JIT)  # into the loop: a call would pass 19 arrays
-def _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream, centroids,
-                normals, areas, p_out, t_out, m_out, regime, f_out):
+def _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream, weak, inv_h,
+                nu_tab, nu_inv_h, centroids, normals, areas, p_out, t_out, m_out, regime, f_out):
     """Panel ``i``: geometry, inclination, piston velocity, pressure and the panel force
     f = -(p - p_inf) A n, into the output arrays. ``upstream``: (theta_max, beta_max, nu1,
-    nu_max, theta_min, Newtonian Cp_max). Scalars only: no small arrays allocated per panel."""
+    nu_max, theta_min, Newtonian Cp_max); ``weak``, ``inv_h``: the call's :func:`weak_table`,
+    ``nu_tab``, ``nu_inv_h``: :func:`nu_table` of ``g``.
+    Scalars only: no small arrays allocated per panel."""
     third = 1.0 / 3.0
     i0, i1, i2 = tri[i, 0], tri[i, 1], tri[i, 2]
     ax, ay, az = x[i0, 0], x[i0, 1], x[i0, 2]
@@ -153,8 +292,8 @@ def _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream, cen
     th = math.asin(s)
     w = ((vel[i0, 0] + vel[i1, 0] + vel[i2, 0]) * n0 + (vel[i0, 1] + vel[i1, 1] + vel[i2, 1])
          * n1 + (vel[i0, 2] + vel[i1, 2] + vel[i2, 2]) * n2) * third * inv_a
-    p, t, m2, reg = _steady_panel(m, th, g, upstream[0], upstream[1], upstream[2], upstream[3],
-                                  upstream[4])
+    p, t, m2, reg = _steady_panel(m, th, s, g, upstream[0], upstream[1], upstream[2],
+                                  upstream[3], upstream[4], weak, inv_h, nu_tab, nu_inv_h)
     if method == SHOCK_EXPANSION:  # (2.40)-(2.42) on the local state
         if reg != SEPARATED:
             x2 = w / math.sqrt(t) if t > 0.0 else 0.0
@@ -192,19 +331,24 @@ def _add_resultant(out, f, centroids, ref, lo, hi):
 
 
 @numba.njit(**_PARALLEL)
-def surface_loads(x, tri, vel, v_dir, inv_a, ref, method, m, g, p_inf, upstream,
+def surface_loads(x, tri, vel, v_dir, inv_a, ref, method, m, g, p_inf, upstream, nu_tab,
                   centroids, normals, areas, p_out, t_out, m_out, regime, f_out):
     """The panels in parallel (:func:`_panel_load`, results into the preallocated output
-    arrays); returns the (force, moment about ``ref``) sums, taken per :data:`CHUNK` of panels
+    arrays; ``nu_tab``: :func:`nu_table` of ``g``, the weak-shock table is built here); returns the (force, moment about ``ref``) sums, taken per :data:`CHUNK` of panels
     and the chunks' sums added in order: the same bits for any number of threads."""
     n = tri.shape[0]
     n_chunks = (n + CHUNK - 1) // CHUNK
     partial = np.zeros((n_chunks, 6))
+    theta_max, sb = upstream[0], math.sin(upstream[1])
+    weak = weak_table(m, g, theta_max, sb * sb)
+    inv_h = (WEAK_NODES - 1) / math.sqrt(theta_max) if theta_max > 0.0 else 0.0
+    nu_inv_h = (NU_NODES - 1) / np.cbrt(upstream[3])
     for k in numba.prange(n_chunks):
         lo, hi = k * CHUNK, min((k + 1) * CHUNK, n)
         for i in range(lo, hi):
-            _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream,
-                        centroids, normals, areas, p_out, t_out, m_out, regime, f_out)
+            _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream, weak,
+                        inv_h, nu_tab, nu_inv_h, centroids, normals, areas, p_out, t_out,
+                        m_out, regime, f_out)
         _add_resultant(partial[k], f_out, centroids, ref, lo, hi)
     total = np.zeros(6)
     for k in range(n_chunks):

@@ -1,0 +1,135 @@
+"""The compiled kernels' per-call and per-gamma tables (issue 13) against the functions they
+start: the weak-shock root (seed (2.23)-(2.27)) and the inverse Prandtl-Meyer function (2.31).
+
+``panel_kernels_numba`` no longer solves the weak-shock cubic in closed form per panel (acos,
+cos, sin) nor starts the Prandtl-Meyer inversion from its bounds (cbrt, cos, sin and at least
+three Halley steps): it interpolates a start in a table (of the call's freestream, of gamma)
+and polishes it with the same Newton / Halley iteration to the same stop test. What is
+checked, over the whole range of the FMUs' inputs (gamma 1.01-1.67, M up to 50):
+
+* weak shock: the root solves the theta-beta-M relation to rounding everywhere up to
+  theta_max (backward error in theta; the closed form misses it by up to 0.2 rad within
+  1e-6 relative of theta_max, where its Newton polish meets the double root), and equals the
+  closed form's root to its conditioning where that one is right;
+* Prandtl-Meyer: the Mach number equals the numpy reference's (``gas_dynamics``, started from
+  the bounds) to rounding times the conditioning dM/M ~ dnu/(nu_max - nu), including the ends
+  nu = 0, 1e-30, nu_max and beyond.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from hsv_cosim.fmus.physics import gas_dynamics as gd
+from hsv_cosim.fmus.physics import panel_aero as pa
+from hsv_cosim.fmus.physics import panel_kernels as pk
+
+numba = pytest.importorskip("numba")
+
+GAMMAS = (1.01, 1.1, 1.4, 1.67)
+MACHS = (1.02, 1.2, 2.0, 6.0, 20.0, 50.0)
+EPS = np.finfo(float).eps
+
+
+@pytest.fixture(scope="module")
+def kernels():
+    k = pk._kernels()
+    if k is None:
+        pytest.skip("compiled kernels disabled (HSV_NUMBA=0)")
+    return k
+
+
+def _weak_pair(k, m, g, theta):
+    """(closed form, from the table) sin^2 of the weak-shock angle at each of ``theta``."""
+    theta_max, beta_max = pk.upstream_state(m, g)[:2]
+    x_max = math.sin(beta_max) ** 2
+    tab = k.weak_table(m, g, theta_max, x_max)
+    inv_h = (k.WEAK_NODES - 1) / math.sqrt(theta_max)
+    closed = np.array([k._weak_sin2beta(m, t, g, x_max) for t in theta])
+    table = np.array([k._weak_from_table(m, math.sin(t), t, g, theta_max, x_max, tab, inv_h)
+                      for t in theta])
+    return closed, table
+
+
+def _theta_of(m, x, g):
+    """The theta-beta-M relation (2.13) in X = sin^2 beta."""
+    return np.arctan(2.0 * np.sqrt((1.0 - x) / x) * (m * m * x - 1.0)
+                     / (m * m * (g + 1.0 - 2.0 * x) + 2.0))
+
+
+def _inclinations(theta_max):
+    """Uniform on [0, theta_max] and clustered at theta_max (1 - theta/theta_max = 1e-16..1)."""
+    d = np.r_[np.logspace(-16, 0, 300), np.linspace(0.0, 1.0, 701)]
+    return theta_max * (1.0 - d), d
+
+
+@pytest.mark.parametrize("g", GAMMAS)
+def test_weak_shock_from_table_solves_the_relation_up_to_theta_max(kernels, g):
+    """Backward error: theta(X) - theta below 4e-15 rad (measured at most 9e-16; theta(X)
+    itself is evaluated with a few roundings of theta ~ 1)."""
+    for m in MACHS:
+        theta, _ = _inclinations(pk.upstream_state(m, g)[0])
+        _, table = _weak_pair(kernels, m, g, theta)
+        np.testing.assert_allclose(_theta_of(m, table, g), theta, rtol=0, atol=4e-15,
+                                   err_msg=f"M {m} gamma {g}")
+
+
+@pytest.mark.parametrize("g", GAMMAS)
+def test_weak_shock_from_table_equals_the_closed_form_where_conditioned(kernels, g):
+    """At least 1e-6 relative below theta_max both solve the relation to rounding and agree
+    to 2e-13 relative (measured 8e-14: dX/dtheta grows like (theta_max - theta)^(-1/2), so
+    an ulp of theta moves X by up to ~5e-14 at 1e-6); a tenth below, to 1e-14."""
+    for m in MACHS:
+        theta, d = _inclinations(pk.upstream_state(m, g)[0])
+        closed, table = _weak_pair(kernels, m, g, theta)
+        rel = np.abs(table - closed) / closed
+        assert rel[d >= 1e-6].max() < 2e-13, (m, g)
+        assert rel[d >= 0.1].max() < 1e-14, (m, g)
+
+
+def test_weak_table_ends(kernels):
+    """The table's first node is the shock at theta_max (sin^2 beta_max, set), its last the
+    Mach wave at theta = 0 (1/M^2, from the closed form)."""
+    for g in GAMMAS:
+        for m in MACHS:
+            theta_max, beta_max = pk.upstream_state(m, g)[:2]
+            tab = kernels.weak_table(m, g, theta_max, math.sin(beta_max) ** 2)
+            assert tab[0] == math.sin(beta_max) ** 2
+            assert tab[-1] == pytest.approx(1.0 / (m * m), rel=1e-15)
+
+
+@pytest.mark.parametrize("g", GAMMAS + (1.05, 1.2))
+def test_inverse_nu_from_table_equals_the_reference(kernels, g):
+    """Over [0, nu_max] (uniform, clustered at both ends) and beyond: |dM|/M below
+    4e-15 (1 + nu_max/(nu_max - nu)) (measured at most 5e-16 times that factor: near nu_max
+    M ~ (K^2 - 1)/(nu_max - nu), so one rounding of nu is amplified by it); M = 1 at and below
+    nu = 1e-30, inf at and beyond nu_max, both bit for bit."""
+    nu_max = float(gd.prandtl_meyer_max(g))
+    d = np.r_[np.logspace(-16, 0, 400), np.linspace(0.0, 1.0, 2001)]
+    nu = np.r_[nu_max * (1.0 - d), nu_max * np.logspace(-40, 0, 200), 0.0, 1e-30, 2e-30,
+               nu_max, np.nextafter(nu_max, 0.0), 2.0 * nu_max]
+    tab = pk._nu_table(g)
+    inv_h = (kernels.NU_NODES - 1) / np.cbrt(nu_max)
+    new = np.array([kernels._inverse_nu_from_table(v, g, nu_max, tab, inv_h) for v in nu])
+    ref = np.asarray(gd.inverse_prandtl_meyer(np.minimum(nu, nu_max), g))
+    ends = (nu <= 1e-30) | (nu >= nu_max)
+    np.testing.assert_array_equal(new[ends], ref[ends])
+    rel = np.abs(new[~ends] - ref[~ends]) / ref[~ends]
+    cond = 1.0 + nu_max / (nu_max - nu[~ends])
+    assert (rel / cond).max() < 4e-15, (rel / cond).max()
+    assert tab[0] == 0.0 and tab[-1] == 1.0
+
+
+def test_table_starts_cover_mach_one_and_gamma_change(kernels):
+    """At M = 1 (theta_max = 0: no attached shock, no oblique panel, a table of one point) and
+    for two gammas in a row (the per-gamma table is cached by gamma) the compiled loads equal
+    the numpy reference's to round-off."""
+    x = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    tri = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    for mach, g in [(1.0, 1.4), (5.0, 1.4), (5.0, 1.1), (1.0, 1.1)]:
+        kw = dict(mach=mach, p_inf=1e3, alpha=0.1, beta=0.05, gamma=g)
+        a, b = pa.loads(x, tri, **kw), pk.loads(x, tri, compiled=True, **kw)
+        np.testing.assert_allclose(b.p_ratio, a.p_ratio, rtol=1e-12, err_msg=str(kw))
+        np.testing.assert_allclose(b.mach, a.mach, rtol=1e-12, err_msg=str(kw))
