@@ -211,6 +211,30 @@ class IterateOn(str, Enum):
     TORN = "torn"
 
 
+@dataclass(frozen=True)
+class Recurrence:
+    """``Predictor.RECURRENCE`` with its fit chosen: each signal's recurrence of ``order`` lags
+    fitted to its last ``history`` converged values (``Predictor.RECURRENCE``: 6 and 24). More
+    lags follow more modes of a ringing structure in one signal; a longer history takes longer
+    to forget a step (until it has, the fit falls back to the straight line where that fits
+    better). TOML: ``predictor = { method = "recurrence", order = 12, history = 60 }``."""
+
+    order: int = 6
+    history: int = 24
+
+    def __post_init__(self):
+        _count("Recurrence", "order", self.order, 1)
+        # at least as many fitted rows (history - order) as unknowns (order + 1)
+        _count("Recurrence", "history", self.history, 2 * self.order + 1)
+
+    def build(self) -> acceleration.RecurrencePredictor:
+        return acceleration.RecurrencePredictor(self.order, self.history)
+
+    @property
+    def value(self) -> str:
+        return Predictor.RECURRENCE.value
+
+
 # ---------------------------------------------------------------- the two couplings
 @dataclass(frozen=True)
 class Explicit:
@@ -237,7 +261,7 @@ class Implicit:
     max_iterations: int = 50
     inputs: InputTiming = InputTiming.MEAN
     end_inputs: tuple[str, ...] = field(default=())
-    predictor: Predictor = Predictor.HOLD
+    predictor: Predictor | Recurrence = Predictor.HOLD
     iterate_on: IterateOn = IterateOn.ALL
 
     def __post_init__(self):
@@ -272,10 +296,12 @@ class Implicit:
                             "with inputs = 'mean'")
         object.__setattr__(self, "end_inputs", ends)
         try:
-            object.__setattr__(self, "predictor", Predictor(self.predictor))
+            if not isinstance(self.predictor, Recurrence):
+                object.__setattr__(self, "predictor", Predictor(self.predictor))
         except ValueError:
             raise PlanError("Implicit", "predictor", f"= {self.predictor!r}: give "
-                            + " or ".join(repr(p.value) for p in Predictor)) from None
+                            + " or ".join(repr(p.value) for p in Predictor)
+                            + " or Recurrence(order, history)") from None
         try:
             object.__setattr__(self, "iterate_on", IterateOn(self.iterate_on))
         except ValueError:

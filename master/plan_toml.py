@@ -22,7 +22,9 @@
     end_inputs = []                       # components that take end values all the same
     predictor = "linear"                  # Predictor.LINEAR: the first iterate extrapolated
                                           # from the last two windows; "recurrence": each
-                                          # signal's fitted recurrence; "hold" (the default)
+                                          # signal's fitted recurrence; "hold" (the default);
+                                          # { method = "recurrence", order = 12, history = 60 }:
+                                          # Recurrence(12, 60), the fit's lags and points
     iterate_on = "all"                    # IterateOn.ALL; "torn": only the signals a member
                                           # reads before their producer steps (master.tearing)
     [[plan.groups.aeroelastic.convergence]]   # Convergence(signals, atol, rtol), first match wins
@@ -45,7 +47,7 @@ import re
 
 from .plan import (Convergence, Explicit, GaussSeidel, Group, Implicit, Interpolation, Jacobi, Plan,
                    PlanError)
-from .plan_coupling import ACCELERATIONS
+from .plan_coupling import ACCELERATIONS, Recurrence
 
 ORDERS = {"gauss-seidel": GaussSeidel, "jacobi": Jacobi}
 COUPLINGS = {"explicit": Explicit, "implicit": Implicit}
@@ -171,6 +173,9 @@ class _Reader:
                 self._fail(where, "convergence", "give one or more "
                            f"[[plan.groups.{name}.convergence]] tables")
             kw["convergence"] = [self._convergence(name, k, c) for k, c in enumerate(entries)]
+        if isinstance(kw.get("predictor"), dict):
+            kw["predictor"] = self._choice(where, "predictor", kw["predictor"],
+                                           {"recurrence": Recurrence})
         if "acceleration" in kw:
             kw["acceleration"] = self._choice(where, "acceleration", kw["acceleration"],
                                               ACCELERATIONS)
@@ -253,7 +258,9 @@ def _group_dict(g: Group) -> dict:
         if c.end_inputs:
             d["end_inputs"] = list(c.end_inputs)
         if c.predictor is not default.predictor:
-            d["predictor"] = c.predictor.value
+            d["predictor"] = ({"method": "recurrence", "order": c.predictor.order,
+                               "history": c.predictor.history}
+                              if isinstance(c.predictor, Recurrence) else c.predictor.value)
         if c.iterate_on is not default.iterate_on:
             d["iterate_on"] = c.iterate_on.value
         d["convergence"] = [{"signals": e.signals[0] if len(e.signals) == 1 else list(e.signals),

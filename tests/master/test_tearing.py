@@ -1,6 +1,8 @@
-"""``iterate_on = "torn"``: an implicit Gauss-Seidel group iterates only on the signals a member
-reads before their producer steps (master.tearing), on the two-mass oscillator of test_coupling
-(m1 then m2: m2's force F is read by m1 at its guess, m1's x and v by m2 after m1 stepped)."""
+"""Plan options of issue 13 (the doublet's iterations per window), on the two-mass oscillator of
+test_coupling: ``predictor = Recurrence(order, history)``, and ``iterate_on = "torn"``: an
+implicit Gauss-Seidel group iterates only on the signals a member reads before their producer
+steps (master.tearing; m1 then m2: m2's force F is read by m1 at its guess, m1's x and v by m2
+after m1 stepped)."""
 from __future__ import annotations
 
 import numpy as np
@@ -88,3 +90,41 @@ def test_iterate_on_in_the_plan_and_its_toml():
     assert plan_to_dict(plan)["groups"]["g"]["iterate_on"] == "torn"
     assert "iterate_on" not in plan_to_dict(plan_from_toml(
         {"root": "g", "groups": {"g": {"members": ["a", "b"], "coupling": "implicit"}}}))["groups"]["g"]
+
+
+def test_the_recurrence_fit_in_the_plan_and_its_toml():
+    """``predictor = { method = "recurrence", order, history }``: the fit's lags and points."""
+    from hsv_cosim.master.acceleration import RecurrencePredictor
+    from hsv_cosim.master.plan_coupling import Recurrence
+    rec = Implicit(predictor=Recurrence(12, 60)).predictor
+    built = rec.build()
+    assert isinstance(built, RecurrencePredictor) and (built.order, built.history) == (12, 60)
+    with pytest.raises(PlanError, match="history"):
+        Recurrence(12, 24)  # fewer fitted rows than unknowns
+    table = {"root": "g", "groups": {"g": {"members": ["a", "b"], "coupling": "implicit",
+             "predictor": {"method": "recurrence", "order": 12, "history": 60}}}}
+    plan = plan_from_toml(table)
+    assert plan.root.coupling.predictor == Recurrence(12, 60)
+    assert plan_from_toml(plan_to_dict(plan)) == plan
+    with pytest.raises(PlanError, match="predictor"):
+        plan_from_toml({"root": "g", "groups": {"g": {"members": ["a", "b"],
+                        "coupling": "implicit", "predictor": {"method": "linear"}}}})
+
+
+@pytest.mark.parametrize("nested", [False, True], ids=["one-group", "nested"])
+def test_a_longer_recurrence_follows_ringing_not_changing_the_solution(test_fmus, nested):
+    """Recurrence(8, 30) on the ringing oscillator of test_coupling's recurrence test (h = 0.5
+    s, about 7 and 13 windows per period): fewer iterations than the straight line, and the
+    state within the iteration tolerance of the exact converged solution (iterated to 1e-13).
+    Measured: 1.33 iterations per window against 2.04 with the line; nested 1.30 outer and
+    2.21 inner against 2.01 and 5.05; the difference 2.9e-8 of 1e-6 either way."""
+    from hsv_cosim.master.plan_coupling import Recurrence
+    from .test_coupling import _predicted
+    tol, h, T = 1e-6, 0.5, 50.0
+    exact, _ = _predicted(test_fmus, Predictor.HOLD, nested, 1e-13, h, T)
+    lin, it_lin = _predicted(test_fmus, Predictor.LINEAR, nested, tol, h, T)
+    rec, it_rec = _predicted(test_fmus, Recurrence(8, 30), nested, tol, h, T)
+    print(f"\niterations per window, linear {it_lin}, Recurrence(8, 30) {it_rec}; |difference| "
+          f"from the exact converged solution {np.abs(rec - exact).max():.2e}")
+    assert sum(it_rec.values()) < 0.8 * sum(it_lin.values())
+    assert np.abs(rec - exact).max() <= tol * max(1.0, np.abs(exact).max())
