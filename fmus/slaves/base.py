@@ -147,6 +147,11 @@ class _Plan(NamedTuple):
     hi_f: np.ndarray | None  # within its limits if and only if lo_f <= value <= hi_f
 
 
+#: the number of True entries of a boolean array: ``== size`` is ``.all()`` at a third of its
+#: cost on the short arrays of a set or a step (a reduction's set-up is most of it)
+_count_true = np.count_nonzero
+
+
 class FmuInputError(ValueError):
     """Bad input: the message names the variable, the value and the limit it broke."""
 
@@ -427,8 +432,8 @@ class HsvSlave(Fmi2Slave):
         first rule."""
         if (not plan.settable or values.shape != plan.vrs.shape
                 or (plan.fixed and self.initialized)
-                or not (np.isfinite(values).all() if plan.lo_f is None  # NaN fails both:
-                        else (values >= plan.lo_f).all() and (values <= plan.hi_f).all())):
+                or _count_true(np.isfinite(values) if plan.lo_f is None  # NaN fails both:
+                               else (values >= plan.lo_f) & (values <= plan.hi_f)) != values.size):
             self._refuse_set(plan, values)
 
     def _refuse_set(self, plan: _Plan, values: np.ndarray):
@@ -505,7 +510,7 @@ class HsvSlave(Fmi2Slave):
     def _nonfinite_outputs(self) -> np.ndarray:
         """Indices (into ``self.r``) of the published Real outputs that are not finite."""
         ok = np.isfinite(self._r[self._out_r])
-        return self._out_r[:0] if ok.all() else self._out_r[~ok]
+        return self._out_r[:0] if _count_true(ok) == ok.size else self._out_r[~ok]
 
     def _unit(self, k) -> str:
         u = self._meta.get(self.real_names[k], {}).get("unit")

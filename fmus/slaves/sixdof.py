@@ -225,7 +225,7 @@ class SixDofBody(HsvSlave):
             raise FmuInputError(f"doStep from t = {current_time!r} s: {e} (force {F.tolist()} N, "
                                 f"moment {M.tolist()} N.m): caused by input "
                                 f"{self.suspects()}") from None
-        if not np.all(np.isfinite(y_new)):
+        if np.count_nonzero(np.isfinite(y_new)) != y_new.size:  # np.all at a third of the cost
             raise FmuInputError(f"the state became non-finite at t = {current_time + step_size} s "
                                 f"(force {F.tolist()} N, moment {M.tolist()} N.m): caused by "
                                 f"input {self.suspects()}; the state is left as it was")

@@ -248,6 +248,7 @@ class FreeBodyStructure(ThermalCoordinates, HsvSlave):
                                  description=f"Interface moment on the body at "
                                              f"{st.att_names[a]}'s root, body axes")
                              for a in range(na)], dtype=np.intp).reshape(na, 3)
+        self.k_FM = np.concatenate((self.k_F, self.k_M), axis=1)  # the loads, one index
         self.o_eta = self.real_array("eta", n, "output", description=lambda i: (
             f"Amplitude of mode {i + 1} ({d.mode_names[i]}, {st.omega[i] / 2 / np.pi:.4g} Hz)"))
         self.o_etadot = self.real_array("eta_dot", n, "output",
@@ -260,6 +261,11 @@ class FreeBodyStructure(ThermalCoordinates, HsvSlave):
                 self.o_att[(a, q)] = vec(f"{q}_att{a + 1}", 3, "output", unit=u,
                                          description=f"{what} of the body at {st.att_names[a]}'s "
                                                      "root, body axes")
+        # per attachment, where its displacement (u, theta) and rate (u_dot, theta_dot) go
+        o = self.o_att
+        self.o_disp, self.o_vel = (
+            np.array([np.r_[o[(a, p)], o[(a, q)]] for a in range(na)], dtype=np.intp).reshape(na, 6)
+            for p, q in (("u", "theta"), ("u_dot", "theta_dot")))
         self.k_static = self.boolean("static_start", "parameter", True,
                                      description="Start from the static deflection under the "
                                                  "loads of the first step (no start transient); "
@@ -268,6 +274,8 @@ class FreeBodyStructure(ThermalCoordinates, HsvSlave):
         st.thermal, st.sur = d.thermal, _thermal_surrogate(d)
         self._register_thermal(np.diag(st.omega ** 2))
         st.omega_1_ref = float(np.sqrt(max(np.min(st.omega ** 2), 0.0)))
+        st.w2_ref = st.omega ** 2   # k at the reference state, formed once (read-only)
+        st.w2_ref.flags.writeable = False
         self.o_omega1 = self.real("omega_1", "output", unit="rad/s",
                                   description="First natural frequency of the current (thermally "
                                               "updated) modal model")
@@ -288,7 +296,7 @@ class FreeBodyStructure(ThermalCoordinates, HsvSlave):
         self.freeze_interface()
 
     def _interface_force(self):
-        loads = np.concatenate([self.r[self.k_F], self.r[self.k_M]], axis=1)  # (att, 6)
+        loads = self.r[self.k_FM]  # (att, 6): force, moment
         return np.einsum("akm,ak->m", self.static.psi, loads)
 
     def initialize(self):
@@ -322,7 +330,7 @@ class FreeBodyStructure(ThermalCoordinates, HsvSlave):
         st = self.static
         tc = self._thermal_c()
         if tc is None:
-            return st.omega ** 2, None, st.omega_1_ref
+            return st.w2_ref, None, st.omega_1_ref
 
         def make(c):
             k, f = self._thermal_kf(c)
@@ -366,10 +374,7 @@ class FreeBodyStructure(ThermalCoordinates, HsvSlave):
     def _outputs(self, eta, eta_dot):
         r, psi = self.r, self.static.psi
         r[self.o_eta], r[self.o_etadot] = eta, eta_dot
-        disp, vel = psi @ eta, psi @ eta_dot  # (att, 6)
-        for a in range(len(psi)):
-            r[self.o_att[(a, "u")]], r[self.o_att[(a, "theta")]] = disp[a, :3], disp[a, 3:]
-            r[self.o_att[(a, "u_dot")]], r[self.o_att[(a, "theta_dot")]] = vel[a, :3], vel[a, 3:]
+        r[self.o_disp], r[self.o_vel] = psi @ eta, psi @ eta_dot  # (att, 6)
 
 
 class SubBodyStructure(ThermalCoordinates, HsvSlave):
@@ -449,6 +454,8 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
                        for q, u, what in [("u", "m", "Translation"), ("theta", "rad", "Rotation"),
                                           ("u_dot", "m/s", "Translation rate"),
                                           ("theta_dot", "rad/s", "Rotation rate")]}
+        self.o_xr = np.r_[self.o_root["u"], self.o_root["theta"]]        # x_r, as _root
+        self.o_vr = np.r_[self.o_root["u_dot"], self.o_root["theta_dot"]]  # its rate
         self.o_hinge = real("hinge_moment", "output", unit="N.m",
                             description="Moment of the sub-body's loads about its hinge axis")
         self.o_tip = real("tip_deflection", "output", unit="m",
@@ -611,10 +618,10 @@ class SubBodyStructure(ThermalCoordinates, HsvSlave):
         return True
 
     def _publish(self, d, d_dot, F_r, x_r, v_r):
-        r, o = self.r, self.o_root
+        r = self.r
         A, B, hinge = self.mount
         r[self.o_d], r[self.o_ddot] = d, d_dot
-        r[o["u"]], r[o["theta"]], r[o["u_dot"]], r[o["theta_dot"]] = x_r[:3], x_r[3:], v_r[:3], v_r[3:]
+        r[self.o_xr], r[self.o_vr] = x_r, v_r   # (u, theta), (u_dot, theta_dot)
         F, M = A.dot(F_r[:3]), B.dot(F_r[3:])  # .dot: as in _root
         r[self.o_F], r[self.o_M] = F, M
         r[self.o_hinge] = M.dot(hinge)

@@ -32,7 +32,9 @@ class _Shell(HsvSlave):
         self.freeze_interface()
 
     def do_step(self, current_time, step_size):
-        self.r[self.o_y] = self.r[self.k_a] + self.r[self.k_b]
+        with np.errstate(over="ignore"):  # b = 1e308: y = inf
+            self.r[self.o_y] = self.r[self.k_a] + 10.0 * self.r[self.k_b]
+        self.state = (current_time + step_size, self.state[1])
         return True
 
 
@@ -84,6 +86,17 @@ def test_immutable_state_snapshot_shares_objects_and_copies_the_stores():
     assert s.r[s.o_y] == 1.5 and snap["_r"][s.o_y] == 0.0
     s._set_fmu_state(snap)
     assert s.r[s.o_y] == 0.0 and s.r[s.k_a] == 0.0
+
+
+def test_a_step_with_a_non_finite_output_is_refused_and_rolled_back():
+    s = _Shell(instance_name="shell", resources=None)
+    s.set_real([0], [1.0])
+    s.do_step(0.0, 0.1)
+    state, r = s.state, s.r.copy()
+    s.set_real([1], [1e308])
+    with pytest.raises(FmuInputError, match=r"output y = inf is not finite.*caused by input b = 1e\+308"):
+        s.do_step(0.1, 0.1)
+    assert s.state is state and np.array_equal(s.r[s.o_y], r[s.o_y])
 
 
 def test_rms_is_the_old_norm_to_the_bit():
