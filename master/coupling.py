@@ -82,6 +82,11 @@ class _InputBlock:
 
     def __post_init__(self):
         self.any_averaged = bool(np.any(self.averaged))
+        # what _set_inputs can skip, decided once: the window interpolation or mean, and the
+        # scaling when every factor is 1 and every offset 0 (then v + 0.0: the bits of
+        # 1.0*v + 0.0, a -0.0 included)
+        self.plain = not (self.linear or self.mean)
+        self.identity = bool(np.all(self.factor == 1.0) and np.all(self.offset == 0.0))
 
 
 class Engine:
@@ -273,7 +278,7 @@ class Engine:
         vec = self.in_vec[name]
         for b in self.in_blocks[name]:
             v = b.values[b.src]
-            if b.linear or b.mean:
+            if not b.plain:
                 t0, H = self.win[b.level.name]
                 start = b.starts[b.src]
                 if b.linear:  # the value at the end of this sub-step, or its mean over it
@@ -282,7 +287,7 @@ class Engine:
                 elif not end:  # a window average is already the mean over the window
                     v = (np.where(b.averaged, v, 0.5 * (start + v)) if b.any_averaged
                          else 0.5 * (start + v))
-            vec.values[b.pos] = b.factor * v + b.offset
+            vec.values[b.pos] = v + 0.0 if b.identity else b.factor * v + b.offset
         if self.sched_pos[name]:
             ts = t + (1.0 if end else self.sched_frac[name]) * h
             for sched, k in self.sched_pos[name]:  # in order: a later schedule of one input wins

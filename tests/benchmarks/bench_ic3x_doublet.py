@@ -32,7 +32,9 @@ OLD/models_xml/scenarios/ic3x_aeroelastic_doublet.toml`` beside the plain comman
 Breakdown: each component's FMI calls are wrapped (from outside, by this script) with a timer
 and a counter: an aero FMU computes its loads when its outputs are read (fmi2GetReal), a
 structure in fmi2DoStep; "FMU state" is fmi2GetFMUstate/fmi2SetFMUstate; "master" is the rest
-of the run's wall time (the engine, the accelerators, the CSV). "FMI call overhead" estimates
+of the run's time (the engine, the accelerators, the CSV) less what the timers themselves cost
+outside the intervals they record, their own row (the number of timed calls times that cost,
+measured after the run on methods that do nothing: :func:`wrapper_cost`). "FMI call overhead" estimates
 the part of the rows above that is the calls themselves, not the physics: the number of calls
 times the cost of an empty one (a fmi2GetReal of one output of the 6-DOF FMU, whose outputs are
 up to date after its step), measured after the run. ``--profile OUT`` writes a cProfile of the
@@ -108,6 +110,40 @@ def instrument(components) -> dict:
     return stats
 
 
+class _NoFmu:
+    """The wrapped methods of a component, doing nothing (:func:`wrapper_cost`)."""
+
+    def get(self, *a):
+        return None
+
+    set = do_step = get_state = set_state = get
+
+
+def wrapper_cost(calls: int = 20_000) -> float:
+    """Seconds per call that the timing wrapper of :func:`instrument` costs outside the interval
+    it records (the call of the wrapper, its bookkeeping, the part of each clock read outside
+    the interval): time of the benchmark, not of the master, which the master row (the rest of
+    the run) would otherwise carry; measured on a component whose methods do nothing, in the
+    clock of the run (with ``--cpu`` a system call of 3-6 us here)."""
+    plain = _NoFmu()
+    fake = _NoFmu()
+    stats = instrument({"fake": fake})
+    clock = CLOCK
+    best = float("inf")
+    for _ in range(3):
+        stats["fake"]["get"][:] = [0, 0.0]
+        t0 = clock()
+        for _ in range(calls):
+            fake.get(None)
+        total = clock() - t0
+        t0 = clock()
+        for _ in range(calls):
+            plain.get(None)
+        bare = clock() - t0
+        best = min(best, (total - stats["fake"]["get"][1] - bare) / calls)
+    return max(best, 0.0)
+
+
 def empty_call_cost(comp) -> float:
     """Seconds per fmi2GetReal of one output of ``comp`` when nothing is to be computed (the
     component's own method, not the timing wrapper of :func:`instrument`)."""
@@ -151,6 +187,7 @@ def run(stop: float, shift: bool, fmu_dirs, csv: Path, interval: float | None,
             prof.dump_stats(str(profile))
         empty = empty_call_cost(sim.components["body"])
     summary["recurrence_kernel_load"] = kernel
+    summary["wrapper_cost"] = wrapper_cost()
     return wall, summary, stats, empty
 
 
@@ -185,7 +222,11 @@ def report(stop, wall, summary, stats, ref, empty, rows=ROWS):
         table[label] += sum(s for k, (n, s) in kinds.items() if k != "state")
     state = sum(kinds["state"][1] for kinds in stats.values())
     table["FMU state (save + restore)"] = state
-    table["master (engine, accelerators, CSV)"] = wall - sum(table.values())
+    n_all = sum(n for kinds in stats.values() for n, _ in kinds.values())
+    wrappers = n_all * summary.get("wrapper_cost", 0.0)
+    table["master (engine, accelerators, CSV)"] = wall - sum(table.values()) - wrappers
+    table[f"this benchmark's timing wrappers, outside the rows above ({n_all / windows:.1f} "
+          f"calls per window at {summary.get('wrapper_cost', 0.0) * 1e6:.2f} us)"] = wrappers
     print(f"\n| item | {what} s per simulated s |\n| --- | --- |")
     for label, s in table.items():
         print(f"| {label} | {s / stop:.2f} |")

@@ -628,3 +628,29 @@ def test_build_ids_of_one_bundle_must_agree(test_fmus):
     with Component("real", test_fmus["Mass"]) as real:
         assert real.build is not None and real.build.bundle.startswith("hsvlib_")
         assert check_build_ids([real]) == []
+
+
+def test_inputs_are_factor_times_signal_plus_offset_to_the_bit(test_fmus):
+    """What a member is given for a connection is ``factor * signal + offset``, bit for bit: the
+    engine's shortcut for the plain connection (factor 1, offset 0: ``signal + 0.0``) gives the
+    bits of the full formula, -0.0 (which it turns into +0.0), infinities and NaN included."""
+    from hsv_cosim.master.coupling import Engine
+    comps = {n: Component(n, test_fmus["Gain"]) for n in ("a", "plain", "scaled")}
+    try:
+        links = [Connection("a", "y", "plain", "u"),
+                 Connection("a", "y", "scaled", "u", factor=-2.0, offset=0.5)]
+        eng = Engine(comps, links, Group("root", ["a", "plain", "scaled"]))
+        assert [b.identity for n in ("plain", "scaled") for b in eng.in_blocks[n]] == [True, False]
+        seen = {}
+        for n in ("plain", "scaled"):
+            comps[n].set = lambda vec, values=None, _n=n: seen.__setitem__(_n, vec.values[0])
+        for v in (-0.0, 0.0, 1.5, -3.25, 1e-310, np.inf, -np.inf, np.nan):
+            eng.lv["root"][0] = v
+            for n in ("plain", "scaled"):
+                eng._set_inputs(n, 0.0, 0.1)
+            for n, (f, c) in {"plain": (1.0, 0.0), "scaled": (-2.0, 0.5)}.items():
+                want = np.array([f]) * np.array([v]) + np.array([c])
+                assert np.array([seen[n]]).view(np.int64)[0] == want.view(np.int64)[0], (n, v)
+    finally:
+        for c in comps.values():
+            c.close()
