@@ -45,7 +45,8 @@ from .earth import (EarthModel, get_earth, position_from_geodetic, ned_to_frame_
 from .quaternion import quat_from_euler, quat_multiply, quat_to_dcm
 
 __all__ = ["STATE_SIZE", "POSITION", "VELOCITY", "QUATERNION", "OMEGA",
-           "initial_state", "derivatives", "integrate", "outputs", "inertia_inverse"]
+           "initial_state", "derivatives", "integrate", "outputs", "output_values", "OUTPUT_LAYOUT",
+           "inertia_inverse"]
 
 STATE_SIZE = 13
 POSITION = slice(0, 3)
@@ -296,6 +297,28 @@ def outputs(y, earth, mass, inertia, force_body, moment_body, inertia_inv=None):
     Raises ``fmus.physics.atmosphere.AtmosphereRangeError`` (propagated) when the altitude is
     outside the atmosphere model.
     """
+    values = output_values(y, earth, mass, inertia, force_body, moment_body, inertia_inv)
+    out, k = {}, 0
+    for key, n in OUTPUT_LAYOUT:
+        out[key] = np.array(values[k:k + n]) if n > 1 else np.float64(values[k])
+        k += n
+    return out
+
+
+#: (key of :func:`outputs`, length) in the order of :func:`output_values`
+OUTPUT_LAYOUT = (
+    ("position", 3), ("latitude", 1), ("longitude", 1), ("altitude", 1), ("euler", 3),
+    ("quaternion", 4), ("v_body", 3), ("v_ned", 3), ("omega_body", 3), ("accel_body", 3),
+    ("specific_force_body", 3), ("omega_dot_body", 3), ("flight_path_angle", 1),
+    ("airspeed", 1), ("alpha", 1), ("beta", 1), ("gravity", 1), ("T", 1), ("p", 1), ("rho", 1),
+    ("a", 1), ("mach", 1), ("qbar", 1), ("quaternion_ned", 4),
+)
+
+
+def output_values(y, earth, mass, inertia, force_body, moment_body, inertia_inv=None):
+    """The values of :func:`outputs` as one list of floats, in the order of
+    :data:`OUTPUT_LAYOUT` (the same numbers: an FMU writes them with one indexed assignment
+    instead of building the dict's 24 numpy objects). Arguments as :func:`outputs`."""
     e = _earth(earth)
     y = np.asarray(y, dtype=float)
     x, yy, z, vx, vy, vz, q0, q1, q2, q3, p, q, r = y.tolist()
@@ -378,30 +401,8 @@ def outputs(y, earth, mass, inertia, force_body, moment_body, inertia_inv=None):
     atm = us1976(alt)
     a_sound = float(atm.a)
     rho = float(atm.rho)
-    f64 = np.float64
-    return {
-        "position": np.array((x, yy, z)),
-        "latitude": f64(lat),
-        "longitude": f64(lon),
-        "altitude": f64(alt),
-        "euler": np.array((roll, pitch, yaw)),
-        "quaternion": np.array((q0, q1, q2, q3)),
-        "quaternion_ned": np.array((n0, n1, n2, n3)),
-        "v_body": np.array((u, v, w)),
-        "v_ned": np.array((vn, ve, vd)),
-        "omega_body": np.array((p, q, r)),
-        "accel_body": np.array((sfx + gbx, sfy + gby, sfz + gbz)),
-        "specific_force_body": np.array((sfx, sfy, sfz)),
-        "omega_dot_body": omega_dot,
-        "flight_path_angle": f64(gamma),
-        "airspeed": f64(speed),
-        "alpha": f64(alpha),
-        "beta": f64(beta),
-        "gravity": f64(math.sqrt(gx * gx + gy * gy + gz * gz)),
-        "T": f64(atm.T),
-        "p": f64(atm.p),
-        "rho": f64(rho),
-        "a": f64(a_sound),
-        "mach": f64(speed / a_sound),
-        "qbar": f64(0.5 * rho * speed * speed),
-    }
+    return [x, yy, z, lat, lon, alt, roll, pitch, yaw, q0, q1, q2, q3, u, v, w, vn, ve, vd,
+            p, q, r, sfx + gbx, sfy + gby, sfz + gbz, sfx, sfy, sfz, *omega_dot.tolist(), gamma,
+            speed, alpha, beta, math.sqrt(gx * gx + gy * gy + gz * gz), float(atm.T),
+            float(atm.p), rho, a_sound, speed / a_sound, 0.5 * rho * speed * speed,
+            n0, n1, n2, n3]

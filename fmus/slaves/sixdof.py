@@ -154,6 +154,7 @@ class SixDofBody(HsvSlave):
         self.h_last = None
         self.earth = None
         self.freeze_interface()
+        self.o_all = self._output_index()
 
     # ------------------------------------------------------------------ FMI life cycle
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):
@@ -237,22 +238,27 @@ class SixDofBody(HsvSlave):
         if self.earth is not None:
             self._write_outputs(self.y, *self._loads())
 
+    def _output_index(self):
+        """Where each of :func:`.rigid_body.output_values` goes in ``self.r``, in its order
+        (:data:`.rigid_body.OUTPUT_LAYOUT`), for the values this FMU publishes: they lead."""
+        where = {"position": self.o_pos, "latitude": self.o_lat, "longitude": self.o_lon,
+                 "altitude": self.o_alt, "euler": self.o_euler, "quaternion": self.o_quat,
+                 "v_body": self.o_vb, "v_ned": self.o_vned, "omega_body": self.o_wb,
+                 "accel_body": self.o_ab, "specific_force_body": self.o_fb,
+                 "omega_dot_body": self.o_wdot}
+        where.update({self.o_keys[name]: k for name, k in self.o_scalar.items()})
+        index = []
+        for key, n in rigid_body.OUTPUT_LAYOUT:
+            if key not in where:  # the unpublished values follow the published ones
+                break
+            index.extend(np.atleast_1d(where[key]).tolist())
+        assert len(index) == len(self._out_r), "an output of SixDofBody is not written"
+        return np.array(index, dtype=np.intp)
+
     def _write_outputs(self, y, F, M):
         try:
-            o = rigid_body.outputs(y, self.earth, self.mass, self.inertia, F, M,
-                                   inertia_inv=self.inertia_inv)
+            o = rigid_body.output_values(y, self.earth, self.mass, self.inertia, F, M,
+                                         inertia_inv=self.inertia_inv)
         except AtmosphereRangeError as e:
             raise FmuInputError(f"alt: {e}") from None
-        r = self.r
-        r[self.o_pos] = o["position"]
-        r[self.o_lat], r[self.o_lon], r[self.o_alt] = o["latitude"], o["longitude"], o["altitude"]
-        r[self.o_euler] = o["euler"]
-        r[self.o_quat] = o["quaternion"]
-        r[self.o_vb] = o["v_body"]
-        r[self.o_vned] = o["v_ned"]
-        r[self.o_wb] = o["omega_body"]
-        r[self.o_ab] = o["accel_body"]
-        r[self.o_fb] = o["specific_force_body"]
-        r[self.o_wdot] = o["omega_dot_body"]
-        for name, k in self.o_scalar.items():
-            r[k] = o[self.o_keys[name]]
+        self.r[self.o_all] = o[:len(self.o_all)]
