@@ -15,7 +15,7 @@ from hsv_cosim.master.plan import (IQNILS, Aitken, ConstantRelaxation, Convergen
                                    GaussSeidel, Group, Implicit, InputTiming, Interpolation, Jacobi,
                                    NoAcceleration, Plan, PlanError)
 from hsv_cosim.master.observers import Observer
-from hsv_cosim.master.plan_coupling import Predictor
+from hsv_cosim.master.plan_coupling import IterateOn, Predictor, Recurrence
 from hsv_cosim.master.plan_toml import plan_from_toml, plan_to_dict, plan_to_toml
 from tests.master.test_coupling import STRONG, WEAK, final_state, simulation
 
@@ -213,14 +213,18 @@ def test_shipped_scenarios_plans():
     assert plan_of("ic3x_rigid_glide.toml") == Plan(
         Group("root", ["body", "aero"], order=GaussSeidel(auto=True)))
     structures = ["struct", "struct_fin1", "struct_fin2", "struct_fin3", "struct_fin4"]
+    # issue 13: the recurrence of 16 lags over 64 windows, both groups on their torn signals,
+    # the body after the interface loop
+    recurrence = Recurrence(order=16, history=64)
     interface = Group("interface", structures, coupling=Implicit(
         convergence=[Convergence("*", atol=1e-5, rtol=1e-4)], acceleration=IQNILS(reuse=4),
-        max_iterations=30, inputs=InputTiming.END, predictor=Predictor.RECURRENCE))
+        max_iterations=30, inputs=InputTiming.END, predictor=recurrence,
+        iterate_on=IterateOn.TORN))
     assert plan_of("ic3x_aeroelastic_doublet.toml") == Plan(Group(
-        "aeroelastic", ["body", "aero", "aero_fins", interface],
+        "aeroelastic", ["aero", "aero_fins", interface, "body"],
         coupling=Implicit(convergence=[Convergence("*", atol=1e-5, rtol=1e-3)],
                           acceleration=IQNILS(reuse=4), max_iterations=30,
-                          predictor=Predictor.RECURRENCE)))
+                          predictor=recurrence, iterate_on=IterateOn.TORN)))
 
 
 # ---------------------------------------------------------------- the engine only reads it
