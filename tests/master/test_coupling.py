@@ -654,3 +654,42 @@ def test_inputs_are_factor_times_signal_plus_offset_to_the_bit(test_fmus):
     finally:
         for c in comps.values():
             c.close()
+
+
+def test_a_stateless_feedthrough_member_in_end_inputs_needs_one_set_per_step(test_fmus,
+                                                                            tmp_path):
+    """A member whose outputs are algebraic in its inputs (no state: the Gain, as the aero FMUs)
+    listed in ``end_inputs`` gives the same time history, bit for bit, as when it takes the
+    window means: stepped with the means, it is given the end values again before its outputs
+    are read (a second fmi2SetReal per step), and its step, which has no state to advance,
+    leaves nothing of the means behind. Listed, it takes one fmi2SetReal per step."""
+    links = [Connection("m1", "x", "g", "u"), Connection("g", "y", "m2", "x_in"),
+             Connection("m1", "v", "m2", "v_in"), Connection("m2", "F", "m1", "F")]
+
+    def history(tag, end_inputs):
+        comps = {"m1": Component("m1", test_fmus["Mass"]), "g": Component("g", test_fmus["Gain"]),
+                 "m2": Component("m2", test_fmus["CoupledMass"])}
+        sets = {"n": 0}
+        put = comps["g"].set
+
+        def counted(vec, values=None):
+            sets["n"] += 1
+            put(vec, values)
+        comps["g"].set = counted
+        plan = iterated(["m1", "g", "m2"], 1e-10, acceleration=IQNILS(reuse=2),
+                        max_iterations=100, end_inputs=end_inputs)
+        csv = tmp_path / f"{tag}.csv"
+        with Simulation(comps, links, plan, Experiment(0.0, 1.0, 0.05),
+                        start_values={"m1": {"x0": 1.0}, "g": {"k": 0.9, "c": 0.01}},
+                        results=csv) as sim:
+            sim.initialize(self_test=False)
+            before = sets["n"]
+            summary = sim.run()
+        return read_history(csv), sets["n"] - before, summary
+
+    means, sets_means, summary = history("means", ())
+    ends, sets_ends, _ = history("ends", ("g",))
+    np.testing.assert_array_equal(means, ends)
+    steps = round(summary["mean_iterations"]["root"] * summary["windows"])  # g's steps
+    assert steps > summary["windows"]  # iterated: more than one pass per window
+    assert (sets_means, sets_ends) == (2 * steps, steps)
