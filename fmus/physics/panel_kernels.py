@@ -276,13 +276,21 @@ def resultants(f, centroids, sets: ps.SurfaceSets, hinge_p, hinge_a, delta, root
     return out
 
 
-def deformation(x0, modes_flat, eta, eta_dot, compiled: bool | None = None):
-    """:func:`.panel_kernels_surfaces.deformation`, compiled where :func:`loads` is."""
+def modes_by_mode(modes_flat) -> np.ndarray:
+    """``modes_flat`` (N, 3V, modes) as the compiled :func:`deformation` reads it, (N, modes, 3V)
+    C-contiguous (one row per mode); a caller evaluating often keeps it."""
+    return np.ascontiguousarray(np.swapaxes(modes_flat, 1, 2), dtype=float)
+
+
+def deformation(x0, modes_flat, eta, eta_dot, compiled: bool | None = None, modes_t=None):
+    """:func:`.panel_kernels_surfaces.deformation`, compiled where :func:`loads` is (from
+    ``modes_t`` = :func:`modes_by_mode` of ``modes_flat`` if given, else made here)."""
     kernels = _select(compiled)
     if kernels is None:
         return ps.deformation(x0, modes_flat, eta, eta_dot)
     x, vel = np.empty(x0.shape), np.empty(x0.shape)
-    kernels.deformation(_c(x0), _c(modes_flat), _c(eta), _c(eta_dot), x, vel)
+    kernels.deformation(_c(x0), modes_by_mode(modes_flat) if modes_t is None else modes_t,
+                        _c(eta), _c(eta_dot), x, vel)
     return x, vel
 
 

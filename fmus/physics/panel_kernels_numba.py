@@ -358,23 +358,25 @@ def surface_loads(x, tri, vel, v_dir, inv_a, ref, method, m, g, p_inf, upstream,
 
 
 @numba.njit(**_JIT)
-def deformation(x0, modes_flat, eta, eta_dot, x, vel):
+def deformation(x0, modes_t, eta, eta_dot, x, vel):
     """Per copy c the deformed vertices x = x0 + Phi eta and their rate Phi eta_dot, into
-    ``x``, ``vel`` (N, V, 3); ``modes_flat`` (N, 3V, modes). Each coordinate is its own sum
-    over the modes, in mode order."""
-    n_cp, n_v = x.shape[0], x.shape[1]
+    ``x``, ``vel`` (N, V, 3) C-contiguous; ``modes_t`` (N, modes, 3V): mode k's shape as one
+    row, so that the inner loop runs along the coordinates (vectorised). Each coordinate is its
+    own sum over the modes in mode order, from 0, then x0 added: the bits of a sum per
+    coordinate."""
+    n_cp, n = x.shape[0], 3 * x.shape[1]
     n_m = eta.shape[1]
     for c in range(n_cp):
-        for v in range(n_v):
-            for j in range(3):
-                row = 3 * v + j
-                s = 0.0
-                sd = 0.0
-                for k in range(n_m):
-                    s += modes_flat[c, row, k] * eta[c, k]
-                    sd += modes_flat[c, row, k] * eta_dot[c, k]
-                x[c, v, j] = x0[c, v, j] + s
-                vel[c, v, j] = sd
+        xs, vs, base = x[c].reshape(n), vel[c].reshape(n), x0[c].reshape(n)
+        xs[:] = 0.0
+        vs[:] = 0.0
+        for k in range(n_m):
+            e, ed, row = eta[c, k], eta_dot[c, k], modes_t[c, k]
+            for i in range(n):
+                xs[i] += row[i] * e
+                vs[i] += row[i] * ed
+        for i in range(n):
+            xs[i] = base[i] + xs[i]
 
 
 @numba.njit(**_JIT)

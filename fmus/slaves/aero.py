@@ -261,6 +261,7 @@ class AeroSurface(HsvSlave):
         # deformation of copy c = modes_flat[c] @ eta_c
         st.modes_flat = np.ascontiguousarray(  # contiguous: a strided operand costs matmul BLAS
             np.swapaxes(st.modes.reshape(st.n_copies, n_modes, 3 * n_v), 1, 2))
+        st.modes_t = pk.modes_by_mode(st.modes_flat)  # the compiled deformation's layout
         # mode shapes at the panel centroids, flattened: Q_c = phi_c[c] @ panel forces of copy c
         st.phi_c = ((st.modes[:, :, t[:, 0]] + st.modes[:, :, t[:, 1]] + st.modes[:, :, t[:, 2]])
                     / 3.0).reshape(st.n_copies, n_modes, 3 * n_t)
@@ -302,7 +303,8 @@ class AeroSurface(HsvSlave):
         delta = r[self.k_delta].reshape(n_cp, n_surf)
         ddot = r[self.k_ddot].reshape(n_cp, n_surf)
         if n_el:  # x = x0 + Phi eta; vel: the deformation's rate (new arrays: no copy of x0)
-            x, vel = pk.deformation(st.x, st.modes_flat, eta[:, :n_el], etadot[:, :n_el])
+            x, vel = pk.deformation(st.x, st.modes_flat, eta[:, :n_el], etadot[:, :n_el],
+                                    modes_t=st.modes_t)
         else:
             x, vel = st.x.copy(), np.zeros_like(st.x)
         carried = st.hinge_shapes0 is not None and n_surf and (np.any(delta) or np.any(ddot))

@@ -1,7 +1,8 @@
 """Aero benchmarks (issue 4), with a baseline measured in the same run.
 
-    python tests/benchmarks/bench_aero.py [--evaluations [--fmu-dir DIR]]
-        (--evaluations: section 3 only, on the FMUs in DIR if given, else freshly built)
+    python tests/benchmarks/bench_aero.py [--evaluations [--fmu-dir DIR [--baseline-dir OLD]]]
+        (--evaluations: section 3 only, on the FMUs in DIR if given, else freshly built;
+        --baseline-dir: instead, the body and fin-set FMUs of OLD against DIR's, interleaved)
 
 1. Shock-expansion plus third-order piston correction, integrated to forces and moments, on the
    IC3X at about 2k, 5k, 20k, 80k panels and at the seed's 21,315 panels (the seed: 6 s per
@@ -17,6 +18,10 @@
    two machines, or two loads of one, compare; and the ratios against the numpy path. Also the
    CPU seconds per evaluation of the whole process (all threads): on a machine that others
    load, the wall-time gain of the threads is understated, the CPU time shows what they cost.
+``--baseline-dir OLD``: before/after of a change (issue 13), the body and fin-set FMUs of OLD
+and of DIR in one process (each FMU carries its own kernels and library), instantiated alike
+and timed in turn, several rounds, the best of each: wall and process CPU per evaluation on one
+thread and on all of numba's threads, in reference units, and the ratios new / old.
 Not a test: timings are noisy on shared machines.
 """
 from __future__ import annotations
@@ -138,12 +143,64 @@ def numpy_vs_compiled(fmus: dict[str, Path], rounds: int = 3):
             inst.close()
 
 
+def _set_instances(folder: Path) -> dict[str, Instance]:
+    """The body and the fin-set FMU of ``folder``, initialised as the doublet runs them."""
+    body = Instance(folder / "AeroIc3xBody.fmu", "body")
+    body.initialize({**REF, "method": 1})
+    fins = Instance(folder / "AeroIc3xFinSet.fmu", "fins")
+    fins.initialize({**REF, "method": 1, **{
+        f"mount_roll[{k + 1}]": r for k, r in enumerate(FIN_ROLL.values())}})
+    for inst in (body, fins):
+        inst.set(FLIGHT)
+    return {"body": body, "fin set": fins}
+
+
+def before_after(old: Path, new: Path, rounds: int = 5):
+    """Body and fin-set FMUs of ``old`` against ``new`` per evaluation, interleaved."""
+    ref = machine_reference()
+    insts = {"old": _set_instances(old), "new": _set_instances(new)}
+    cycles = {v: {k: evaluation(i) for k, i in d.items()} for v, d in insts.items()}
+    modes = {m: MODES[m] for m in ("1 thread", "all threads")}
+    saved = {k: os.environ.get(k) for k in ("HSV_NUMBA", "HSV_NUMBA_THREADS")}
+    best = {}
+    for _ in range(rounds):
+        for label in ("body", "fin set"):
+            for mode, env in modes.items():
+                for k in saved:
+                    os.environ.pop(k, None)
+                os.environ.update(env)
+                for version in ("old", "new"):
+                    key = (label, mode, version)
+                    t = _timed(cycles[version][label])
+                    best[key] = tuple(min(a, b) for a, b in zip(best.get(key, t), t))
+    for k, v in saved.items():
+        os.environ.pop(k, None)
+        if v is not None:
+            os.environ[k] = v
+    print(f"\nBefore/after per evaluation (set motion, get all outputs), interleaved, best of "
+          f"{rounds}; machine reference {ref * 1e3:.2f} ms = 1 unit; load "
+          f"{os.getloadavg()[0]:.1f}\nold: {old}\nnew: {new}")
+    print(f"{'':8} {'mode':12} {'old wall':>9} {'new wall':>9} {'new/old':>8} "
+          f"{'old CPU':>8} {'new CPU':>8} {'new/old':>8}   (reference units)")
+    for label in ("body", "fin set"):
+        for mode in modes:
+            (wo, co), (wn, cn) = best[(label, mode, "old")], best[(label, mode, "new")]
+            print(f"{label:8} {mode:12} {wo / ref:9.3f} {wn / ref:9.3f} {wn / wo:8.3f} "
+                  f"{co / ref:8.3f} {cn / ref:8.3f} {cn / co:8.3f}")
+    for d in insts.values():
+        for inst in d.values():
+            inst.close()
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     names = ("AeroIc3xBody", "AeroIc3xFin", "AeroIc3xFinSet")
     if "--evaluations" in argv:  # section 3 only
         if "--fmu-dir" in argv:
             folder = Path(argv[argv.index("--fmu-dir") + 1])
+            if "--baseline-dir" in argv:
+                before_after(Path(argv[argv.index("--baseline-dir") + 1]), folder)
+                return
             numpy_vs_compiled({n: folder / f"{n}.fmu" for n in names})
             return
         with tempfile.TemporaryDirectory() as tmp:
