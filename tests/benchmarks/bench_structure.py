@@ -2,12 +2,14 @@
 stiffness update, and the surrogate evaluation cost, kriging against SVD regression.
 
     python tests/benchmarks/bench_structure.py            # builds the two FMUs, prints tables
-    python tests/benchmarks/bench_structure.py --against OLD_FMU_DIR
+    python tests/benchmarks/bench_structure.py --against OLD_FMU_DIR [--new NEW_FMU_DIR]
 
 ``--against``: the master's interface-loop cycle (:mod:`tests.benchmarks.structure_cycle`) on
 freshly built StructIc3xFin, StructIc3xBody and SixDofBody against the builds of the same FMUs
 in OLD_FMU_DIR (e.g. ``hsv build ... --out`` from an older checkout): CPU time per cycle of
-each, their ratio, and whether the two runs' outputs are bit for bit the same.
+each, their ratio, and whether the two runs' outputs are bit for bit the same. ``--new``: the
+FMUs of NEW_FMU_DIR (e.g. ``hsv build StructIc3xFin StructIc3xBody SixDofBody --out``) instead
+of a fresh build.
 
 1. One doStep cycle (set the generalised forces and root motion, step, get the outputs) through
    fmpy of the IC3X fin sub-body FMU (17 vectors: 6 fixed-interface modes + 6 static inertia
@@ -149,12 +151,16 @@ def surrogate_costs():
     return rows
 
 
-def against(old: Path):
+def against(old: Path, new: Path | None = None):
     from tests.benchmarks import structure_cycle
-    with tempfile.TemporaryDirectory(prefix="bench_structure_") as tmp:
-        new = Path(tmp)
-        packaging.build_all([catalog.SPECS[n] for n in structure_cycle.CASES], new, new / "xml")
+    if new is not None:
         rows = structure_cycle.compare(new, old)
+    else:
+        with tempfile.TemporaryDirectory(prefix="bench_structure_") as tmp:
+            new = Path(tmp)
+            packaging.build_all([catalog.SPECS[n] for n in structure_cycle.CASES], new,
+                                new / "xml")
+            rows = structure_cycle.compare(new, old)
     print(f"\ninterface-loop cycle (restore, set, doStep 1 ms, get), CPU time, against {old}:")
     for name, t_old, t_new, same in rows:
         print(f"  {name:16s} {1e6 * t_old:8.1f} us -> {1e6 * t_new:8.1f} us   "
@@ -166,9 +172,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--against", type=Path, metavar="OLD_FMU_DIR",
                     help="compare the interface-loop cycle with older builds of the FMUs")
+    ap.add_argument("--new", type=Path, metavar="NEW_FMU_DIR",
+                    help="with --against: these builds instead of a fresh build")
     args = ap.parse_args(argv)
     if args.against:
-        return against(args.against)
+        return against(args.against, args.new)
     with tempfile.TemporaryDirectory(prefix="bench_structure_") as tmp:
         rows = fmu_cycles(Path(tmp))
     print("\ndoStep cycle through fmpy (set inputs, doStep h = 1 ms, get all outputs):")
