@@ -191,7 +191,7 @@ def _upstream(mach: float, gamma: float) -> np.ndarray:
 @lru_cache(maxsize=4)
 def _nu_table(gamma: float) -> np.ndarray:
     """The compiled kernels' start table of the inverse Prandtl-Meyer function, a function of
-    gamma alone (``panel_kernels_numba.nu_table``, 0.2 ms to build; read-only)."""
+    gamma alone (``panel_kernels_numba.nu_table``, 0.4 ms to build; read-only)."""
     out = _kernels().nu_table(float(gamma))
     out.flags.writeable = False  # shared by the cache
     return out

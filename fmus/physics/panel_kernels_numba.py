@@ -127,9 +127,10 @@ def _inverse_nu(nu, g):
 
 
 #: nodes of the per-gamma table of the inverse Prandtl-Meyer function (:func:`nu_table`):
-#: with 1024 its cubic interpolation starts the Halley iteration within 1e-11 (its stop test)
-#: for about two panels in three, within 3e-7 everywhere (measured for gamma 1.01-1.67)
-NU_NODES = 1024
+#: with 2048 its cubic interpolation starts the Halley iteration close enough for one step
+#: (two atan2) to pass its stop test for about nine panels in ten, two steps for the rest
+#: (1024 nodes: two in three; measured for gamma 1.01-1.67 on nu uniform in [0, nu_max])
+NU_NODES = 2048
 
 
 @numba.njit(**_JIT)
@@ -137,7 +138,7 @@ def nu_table(g):
     """y = 1/(1 + tan(Mach angle)) at Prandtl-Meyer angles nu_j = z_j^3, z_j uniform on
     [0, nu_max^(1/3)] (:func:`_inverse_nu`'s converged iteration): y is smooth in z at both
     ends (tan(pi/2 - mu) grows like z from nu = 0, tan(mu) vanishes like nu_max - nu), 0 at
-    nu = 0, 1 at nu_max. A function of gamma alone: built once per gamma (some 0.2 ms)."""
+    nu = 0, 1 at nu_max. A function of gamma alone: built once per gamma (some 0.4 ms)."""
     tab = np.empty(NU_NODES)
     z_max = np.cbrt(_HALF_PI * (math.sqrt((g + 1.0) / (g - 1.0)) - 1.0))
     tab[0], tab[NU_NODES - 1] = 0.0, 1.0
@@ -151,7 +152,7 @@ def nu_table(g):
 def _inverse_nu_from_table(nu, g, nu_max, tab, inv_h):
     """:func:`_inverse_nu` started from the cubic of :func:`nu_table` at nu^(1/3) (``inv_h``:
     nodes per unit of it) instead of the bounds, stopped by the same test from the first step
-    on: one Halley step (two atan2) for most panels instead of four, the same root to
+    on: one Halley step (two atan2) for most panels instead of three or four, the same root to
     rounding (its error after the stop test is far below it, as before)."""
     if nu <= 1e-30:
         return 1.0
@@ -221,7 +222,8 @@ def _weak_from_table(m, s, th, g, theta_max, x_max, tab, inv_h):
     linearly). The closed form's acos, cos and sin are not needed per panel: 2-3 times cheaper;
     the root solves the theta-beta-M relation to rounding up to theta_max (the closed form with
     two Newton steps misses it by up to 0.2 rad within 1e-6 relative of theta_max) and equals
-    the closed form's to its conditioning below that (tests/physics/test_panel_kernels_tables.py)."""
+    the closed form's to its conditioning below that (tests/physics/test_panel_kernels_tables
+    .py)."""
     m2 = m * m
     lo, hi = 1.0 / m2, x_max  # a bracket of the root: F < 0 at 1/M^2, F >= 0 at x_max
     x = min(max(_cubic(tab, math.sqrt(max(theta_max - th, 0.0)) * inv_h), lo), hi)
@@ -334,7 +336,8 @@ def _add_resultant(out, f, centroids, ref, lo, hi):
 def surface_loads(x, tri, vel, v_dir, inv_a, ref, method, m, g, p_inf, upstream, nu_tab,
                   centroids, normals, areas, p_out, t_out, m_out, regime, f_out):
     """The panels in parallel (:func:`_panel_load`, results into the preallocated output
-    arrays; ``nu_tab``: :func:`nu_table` of ``g``, the weak-shock table is built here); returns the (force, moment about ``ref``) sums, taken per :data:`CHUNK` of panels
+    arrays; ``nu_tab``: :func:`nu_table` of ``g``, the weak-shock table is built here);
+    returns the (force, moment about ``ref``) sums, taken per :data:`CHUNK` of panels
     and the chunks' sums added in order: the same bits for any number of threads."""
     n = tri.shape[0]
     n_chunks = (n + CHUNK - 1) // CHUNK
