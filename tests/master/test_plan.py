@@ -213,12 +213,12 @@ def test_shipped_scenarios_plans():
     assert plan_of("ic3x_rigid_glide.toml") == Plan(
         Group("root", ["body", "aero"], order=GaussSeidel(auto=True)))
     structures = ["struct", "struct_fin1", "struct_fin2", "struct_fin3", "struct_fin4"]
-    # issue 13: the recurrence of 16 lags over 64 windows, both groups on their torn signals,
-    # the body after the interface loop
+    # issue 13: recurrences of 16 lags over 64 windows and 24 over 72, both groups on their
+    # torn signals, the body after the interface loop
     recurrence = Recurrence(order=16, history=64)
     interface = Group("interface", structures, coupling=Implicit(
         convergence=[Convergence("*", atol=1e-5, rtol=1e-4)], acceleration=IQNILS(reuse=4),
-        max_iterations=30, inputs=InputTiming.END, predictor=recurrence,
+        max_iterations=30, inputs=InputTiming.END, predictor=Recurrence(order=24, history=72),
         iterate_on=IterateOn.TORN))
     assert plan_of("ic3x_aeroelastic_doublet.toml") == Plan(Group(
         "aeroelastic", ["aero", "aero_fins", interface, "body"],
