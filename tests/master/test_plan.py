@@ -213,9 +213,9 @@ def test_shipped_scenarios_plans():
     assert plan_of("ic3x_rigid_glide.toml") == Plan(
         Group("root", ["body", "aero"], order=GaussSeidel(auto=True)))
     structures = ["struct", "struct_fin1", "struct_fin2", "struct_fin3", "struct_fin4"]
-    # issue 13: recurrences of 16 lags over 64 windows and 24 over 72, both groups on their
+    # issue 13: recurrences of 12 lags over 48 windows and 24 over 72, both groups on their
     # torn signals, the body after the interface loop
-    recurrence = Recurrence(order=16, history=64)
+    recurrence = Recurrence(order=12, history=48)
     interface = Group("interface", structures, coupling=Implicit(
         convergence=[Convergence("*", atol=1e-5, rtol=1e-4)], acceleration=IQNILS(reuse=4),
         max_iterations=30, inputs=InputTiming.END, predictor=Recurrence(order=24, history=72),
