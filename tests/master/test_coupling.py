@@ -126,18 +126,19 @@ def test_acceleration_needs_fewer_iterations(test_fmus, p):
         assert means["aitken"] < means["none"]
 
 
-def _predicted(test_fmus, predictor, nested, tol, h=0.001, T=1.0):
-    """The oscillator at a 1 ms step (or ``h`` over ``T``), iterated to ``tol``; ``nested``:
-    inside an outer iterated group with a lag fed by x1 (a loop inside a loop, as the interface
-    loop inside the aeroelastic loop: the inner window runs again in every outer iteration)."""
-    kw = dict(acceleration=IQNILS(reuse=2), max_iterations=200, predictor=predictor)
+def _predicted(test_fmus, predictor, nested, tol, h=0.001, T=1.0, system=WEAK, **group):
+    """The oscillator ``system`` (default the weakly coupled one) at a 1 ms step (or ``h`` over
+    ``T``), iterated to ``tol``; ``nested``: inside an outer iterated group with a lag fed by x1
+    (a loop inside a loop, as the interface loop inside the aeroelastic loop: the inner window
+    runs again in every outer iteration); ``group``: more options of both groups."""
+    kw = dict(acceleration=IQNILS(reuse=2), max_iterations=200, predictor=predictor, **group)
     inner = iterated(["m1", "m2"], tol, name="inner" if nested else "root", **kw)
     extra, links, start = {}, LINKS, {}
     if nested:
         extra = {"lag": Component("lag", test_fmus["FirstOrderLag"])}
         links, start = LINKS + [Connection("m1", "x", "lag", "u")], {"lag": {"tau": 0.2}}
     plan = iterated([inner, "lag"], tol, **kw) if nested else inner
-    with simulation(test_fmus, WEAK, h, T, plan=plan, links=links, extra=extra,
+    with simulation(test_fmus, system, h, T, plan=plan, links=links, extra=extra,
                     start_values=start) as sim:
         sim.initialize()
         summary = sim.run()

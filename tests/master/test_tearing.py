@@ -8,12 +8,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hsv_cosim.master.plan import IQNILS, Group, Jacobi
+from hsv_cosim.master.plan import Group, Jacobi
 from hsv_cosim.master.plan_coupling import IterateOn, PlanError, Predictor, Implicit
 from hsv_cosim.master.plan_toml import plan_from_toml, plan_to_dict
 from hsv_cosim.master.tearing import torn_signals
 
-from .test_coupling import LINKS, WEAK, final_state, iterated, simulation
+from .test_coupling import WEAK, iterated, simulation
 
 
 def _torn_names(test_fmus, order):
@@ -36,23 +36,10 @@ def test_the_torn_signals_are_the_back_edges(test_fmus):
 
 def _run(test_fmus, tol, iterate_on, nested, h=0.05, T=5.0):
     """The strongly coupled oscillator (IQN-ILS, the recurrence predictor), optionally inside an
-    outer iterated group with a lag fed by x1, as _predicted of test_coupling."""
-    from hsv_cosim.master.component import Component
-    from hsv_cosim.master.ssp import Connection
-    from .test_coupling import STRONG
-    kw = dict(acceleration=IQNILS(reuse=2), max_iterations=200,
-              predictor=Predictor.RECURRENCE, iterate_on=iterate_on)
-    inner = iterated(["m1", "m2"], tol, name="inner" if nested else "root", **kw)
-    extra, links, start = {}, LINKS, {}
-    if nested:
-        extra = {"lag": Component("lag", test_fmus["FirstOrderLag"])}
-        links, start = LINKS + [Connection("m1", "x", "lag", "u")], {"lag": {"tau": 0.2}}
-    plan = iterated([inner, "lag"], tol, **kw) if nested else inner
-    with simulation(test_fmus, STRONG, h, T, plan=plan, links=links, extra=extra,
-                    start_values=start) as sim:
-        sim.initialize()
-        summary = sim.run()
-        return final_state(sim), summary["mean_iterations"]
+    outer iterated group with a lag fed by x1: test_coupling's _predicted on it."""
+    from .test_coupling import STRONG, _predicted
+    return _predicted(test_fmus, Predictor.RECURRENCE, nested, tol, h, T, system=STRONG,
+                      iterate_on=iterate_on)
 
 
 @pytest.mark.parametrize("nested", [False, True], ids=["one-group", "nested"])
