@@ -298,17 +298,21 @@ class RecurrencePredictor(LinearPredictor):
     over the history is below the straight line's and its guess stays within twice the
     signal's largest excursion over the history from its last value; with fewer points,
     points not equally spaced at the window's step, or a window run again, this is
-    :class:`LinearPredictor`.
+    :class:`LinearPredictor`. With ``refit`` above 1 the fit is made at every ``refit``-th
+    window only, the windows between extrapolated with its coefficients
+    (:func:`apply_recurrence`): the fit's cost once per ``refit`` windows, a guess that
+    differs by what the coefficients of a history ``refit - 1`` windows older miss.
 
     Plain elementwise arithmetic (no BLAS or LAPACK call), so the guess is the same on every
     CPU (the rest of a window, the accelerators' least squares and the FMUs, is not bound to
     that); accepted windows differ from another predictor's by less than the convergence
     measures."""
 
-    def __init__(self, order: int = 6, history: int = 24):
+    def __init__(self, order: int = 6, history: int = 24, refit: int = 1):
         super().__init__()
-        self.order, self.history = order, history
+        self.order, self.history, self.refit = order, history, refit
         self.keep = history + 1  # with the re-run window's own
+        self._fit = None  # (window start it was fitted at, fit_recurrence's tuple)
 
     def first_iterate(self, t: float, h: float, x: np.ndarray) -> np.ndarray:
         pts = self.points
@@ -316,9 +320,36 @@ class RecurrencePredictor(LinearPredictor):
             return pts[-1][1].copy()
         last = pts[-self.history:]
         if (len(last) < self.history or not self._same(last[-1][0], t)
-                or not _equally_spaced(np.array([p[0] for p in last]), h)):
+                or not _equally_spaced([p[0] for p in last], h)):
             return super().first_iterate(t, h, x)
-        return extrapolate_recurrence(np.array([p[1] for p in last]), self.order)
+        return self._guess(t, h, last)
+
+    def _guess(self, t: float, h: float, last: list) -> np.ndarray:
+        """Fitted afresh when the last fit is ``refit`` windows old (or from another step, or
+        none); in between, the last fit's coefficients applied to the newest points."""
+        if self.refit > 1 and self._fit is not None:
+            since = (t - self._fit[0]) / h
+            k = round(since)
+            if 0 < k < self.refit and abs(since - k) <= TIME_RTOL * max(1.0, k) \
+                    and len(self._fit[1][2]) == len(last[-1][1]):
+                return apply_recurrence(np.array([p[1] for p in last[-self.order:]]),
+                                        self._fit[1])
+        fit = fit_recurrence(np.array([p[1] for p in last]), self.order)
+        for part in fit[1:]:  # shared with snapshots (state)
+            part.flags.writeable = False
+        self._fit = (t, fit)
+        return fit[0]
+
+    def state(self):
+        """The points (:meth:`LinearPredictor.state`) and, with ``refit`` above 1, the last fit
+        (read-only arrays, never written): a window run again after its snapshot is restored
+        fits, or reuses the fit, as its first run did."""
+        points = super().state()
+        return points if self.refit == 1 else (points, self._fit)
+
+    def load_state(self, state):
+        points, self._fit = state if isinstance(state, tuple) else (state, None)
+        super().load_state(points)
 
 
 def _frozen(a: np.ndarray) -> np.ndarray:
@@ -332,11 +363,12 @@ def _frozen(a: np.ndarray) -> np.ndarray:
     return out
 
 
-def _equally_spaced(times: np.ndarray, h: float) -> bool:
-    """Every step between consecutive ``times`` is ``h`` as :meth:`LinearPredictor._same`
-    compares, in one pass."""
-    d = np.diff(times)
-    return bool(np.all(np.abs(d - h) <= TIME_RTOL * np.maximum(1.0, np.maximum(np.abs(d), abs(h)))))
+def _equally_spaced(times: list, h: float) -> bool:
+    """Every step between consecutive ``times`` (floats) is ``h`` as
+    :meth:`LinearPredictor._same` compares, in one pass (plain floats: a third of the numpy
+    form's 30 us for the doublet's 48 points)."""
+    return all(abs((b - a) - h) <= TIME_RTOL * max(1.0, abs(b - a), abs(h))
+               for a, b in zip(times, times[1:]))
 
 
 def extrapolate_recurrence(values: np.ndarray, order: int,
@@ -350,35 +382,70 @@ def extrapolate_recurrence(values: np.ndarray, order: int,
     (about 150 numpy calls: 1.2-8 ms for the doublet's 333 signals on the loaded 2-core machine,
     against 0.18-0.26 ms compiled, measured side by side; the first compiled fit on a machine
     compiles for about 8 s, later processes load numba's cache in about 1 s)."""
+    return fit_recurrence(values, order, compiled)[0]
+
+
+def fit_recurrence(values: np.ndarray, order: int, compiled: bool | None = None) -> tuple:
+    """:func:`extrapolate_recurrence`'s guess with the fit that made it, for
+    :func:`apply_recurrence` in later windows: (guess, coefficients (order + 1, signals) of
+    the scaled signals, whether the recurrence fits better than the line (signals), the last
+    row and the scale the fit's signals are taken about)."""
     kernel = _recurrence_kernel() if compiled is None or compiled else None
     if compiled and kernel is None:
         raise ImportError("the compiled recurrence fit needs numba and HSV_NUMBA not 0")
     if kernel is not None:
         return kernel(np.ascontiguousarray(values, dtype=float), int(order), RIDGE)
-    return _extrapolate_recurrence_numpy(values, order)
+    return _fit_recurrence_numpy(values, order)
 
 
-_KERNEL = None  # the compiled fit, False when numba is missing (see _recurrence_kernel)
+def apply_recurrence(recent: np.ndarray, fit: tuple, compiled: bool | None = None) -> np.ndarray:
+    """The next row after ``recent`` (the last ``order`` rows or more, oldest first) by the
+    coefficients of ``fit`` (:func:`fit_recurrence`, from an earlier history), in the frame
+    that fit took its signals about (its last row and scale): where the recurrence fitted
+    better than the line and its guess stays within twice the fitted history's largest
+    excursion from that last row, the recurrence, else the straight line through the last two
+    rows. Elementwise, in the order of the fit's own guess (the same bits on every CPU)."""
+    kernel = _recurrence_kernel(_apply=True) if compiled is None or compiled else None
+    if compiled and kernel is None:
+        raise ImportError("the compiled recurrence fit needs numba and HSV_NUMBA not 0")
+    _, coef, better, last, scale = fit
+    if kernel is not None:
+        return kernel(np.ascontiguousarray(recent, dtype=float), coef, better, last, scale)
+    order = len(coef) - 1
+    y = (recent[-order:] - last) / np.where(scale > 0.0, scale, 1.0)
+    fitted = y[-1] * coef[0]
+    for k in range(1, order):
+        fitted += y[-1 - k] * coef[k]
+    fitted += 1.0 * coef[order]
+    use = better & (np.abs(fitted) <= 2.0)
+    return last + scale * np.where(use, fitted, 2.0 * y[-1] - y[-2])
 
 
-def _recurrence_kernel():
-    """The compiled fit, or None (numba not installed, or ``HSV_NUMBA=0`` in the environment,
-    read at every call as the aero FMUs read it)."""
+_KERNEL = None  # the compiled fit and apply, False when numba is missing (_recurrence_kernel)
+
+
+def _recurrence_kernel(_apply: bool = False):
+    """The compiled fit (``_apply``: the compiled :func:`apply_recurrence`), or None (numba not
+    installed, or ``HSV_NUMBA=0`` in the environment, read at every call as the aero FMUs read
+    it)."""
     global _KERNEL
     if os.environ.get("HSV_NUMBA", "1").strip() == "0":
         return None
     if _KERNEL is None:
         try:
-            from .acceleration_numba import extrapolate_recurrence as kernel
+            from .acceleration_numba import apply_recurrence, fit_recurrence
         except ImportError:
             _KERNEL = False
         else:
-            _KERNEL = kernel
-    return _KERNEL or None
+            _KERNEL = (fit_recurrence, apply_recurrence)
+            # compiled (or read from numba's cache) together, at the first fit
+            tiny = np.zeros(2)
+            apply_recurrence(np.zeros((3, 2)), np.zeros((3, 2)), tiny > 0.0, tiny, tiny)
+    return _KERNEL[_apply] if _KERNEL else None
 
 
-def _extrapolate_recurrence_numpy(values: np.ndarray, order: int) -> np.ndarray:
-    """:func:`extrapolate_recurrence` in numpy: the reference."""
+def _fit_recurrence_numpy(values: np.ndarray, order: int) -> tuple:
+    """:func:`fit_recurrence` in numpy: the reference."""
     last = values[-1]
     dev = values - last  # about the last value, scaled to 1: the ridge is then scale-free
     scale = np.max(np.abs(dev), axis=0)
@@ -403,8 +470,10 @@ def _extrapolate_recurrence_numpy(values: np.ndarray, order: int) -> np.ndarray:
     guess = fitted[-1]
     # an overfitted recurrence (a step inside the history) can extrapolate far outside what the
     # signal did: beyond twice its largest excursion from the last value, take the line
-    use = (fit < line) & (np.abs(guess) <= 2.0)
-    return last + scale * np.where(use, guess, 2.0 * y[-1] - y[-2])
+    better = fit < line
+    use = better & (np.abs(guess) <= 2.0)
+    return (last + scale * np.where(use, guess, 2.0 * y[-1] - y[-2]), np.ascontiguousarray(coef.T),
+            better, last.astype(float), scale.astype(float))
 
 
 def _normal_equations(y: np.ndarray, order: int) -> tuple[np.ndarray, np.ndarray]:

@@ -39,37 +39,41 @@ def _scaled(values):
 @numba.njit(cache=True)
 def _normal_equations(y, order):
     """:func:`.acceleration._normal_equations`, laid out (q, q, signals) and (q, signals): the
-    running sums of the lagged products (numpy's cumsum with a zero in front), differenced."""
+    running sums of the lagged products (numpy's cumsum with a zero in front), differenced.
+    One lag's running sums at a time in a buffer of (rows + 1, signals), read off before the
+    next lag's overwrite them: the same sums in the same order as all lags' at once, in a
+    buffer the cache holds (the doublet's 205 signals over 48 windows: 80 kB instead of 1 MB)."""
     n, m = y.shape
     q = order + 1
-    run = np.empty((q, n + 1, m))
-    run_y = np.empty((n + 1, m))
-    for d in range(q):
-        for s in range(m):
-            run[d, 0, s] = 0.0
-            run[d, 1, s] = y[0, s] * y[d, s]
-        for a in range(1, n - d):
-            for s in range(m):
-                run[d, a + 1, s] = run[d, a, s] + y[a, s] * y[a + d, s]
-    for s in range(m):
-        run_y[0, s] = 0.0
-        run_y[1, s] = y[0, s]
-    for a in range(1, n):
-        for s in range(m):
-            run_y[a + 1, s] = run_y[a, s] + y[a, s]
+    run = np.empty((n + 1, m))
     gram = np.empty((q, q, m))
     rhs = np.empty((q, m))
-    for i in range(order):
-        for k in range(i, order):
-            for s in range(m):
-                gram[i, k, s] = gram[k, i, s] = (run[k - i, n - 1 - k, s]
-                                                 - run[k - i, order - 1 - k, s])
+    for d in range(q):
         for s in range(m):
-            gram[i, order, s] = gram[order, i, s] = run_y[n - 1 - i, s] - run_y[order - 1 - i, s]
-            rhs[i, s] = run[i + 1, n - 1 - i, s] - run[i + 1, order - 1 - i, s]
+            run[0, s] = 0.0
+            run[1, s] = y[0, s] * y[d, s]
+        for a in range(1, n - d):
+            for s in range(m):
+                run[a + 1, s] = run[a, s] + y[a, s] * y[a + d, s]
+        for i in range(order - d):  # lag d = k - i: the entries (i, i + d)
+            k = i + d
+            for s in range(m):
+                gram[i, k, s] = gram[k, i, s] = run[n - 1 - k, s] - run[order - 1 - k, s]
+        if d > 0:  # rhs[i] is lag i + 1
+            for s in range(m):
+                rhs[d - 1, s] = run[n - d, s] - run[order - d, s]
+    for s in range(m):
+        run[0, s] = 0.0
+        run[1, s] = y[0, s]
+    for a in range(1, n):
+        for s in range(m):
+            run[a + 1, s] = run[a, s] + y[a, s]
+    for i in range(order):
+        for s in range(m):
+            gram[i, order, s] = gram[order, i, s] = run[n - 1 - i, s] - run[order - 1 - i, s]
     for s in range(m):
         gram[order, order, s] = n - order
-        rhs[order, s] = run_y[n, s] - run_y[order, s]
+        rhs[order, s] = run[n, s] - run[order, s]
     return gram, rhs
 
 
@@ -89,14 +93,15 @@ def _add_ridge(gram, ridge_rel):
 @numba.njit(cache=True)
 def _solve_spd(a, b):
     """:func:`.acceleration._solve_spd` on (q, q, signals) and (q, signals), in place of both;
-    returns x (q, signals)."""
+    returns x (q, signals). Column j below the diagonal, once eliminated, is never read again:
+    it is left as it is (the reference's zeros there do not enter x)."""
     q, _, m = a.shape
     f = np.empty(m)
     for j in range(q - 1):
         for i in range(j + 1, q):
             for s in range(m):
                 f[s] = a[i, j, s] / a[j, j, s]
-            for k in range(j, q):
+            for k in range(j + 1, q):
                 for s in range(m):
                     a[i, k, s] -= f[s] * a[j, k, s]
             for s in range(m):
@@ -114,8 +119,9 @@ def _solve_spd(a, b):
 
 
 @numba.njit(cache=True)
-def extrapolate_recurrence(values, order, ridge_rel):
-    """:func:`.acceleration.extrapolate_recurrence` (``ridge_rel``: its ``RIDGE``)."""
+def fit_recurrence(values, order, ridge_rel):
+    """:func:`.acceleration.fit_recurrence` (``ridge_rel``: its ``RIDGE``): the guess, the
+    coefficients (q, signals), which signals take the recurrence, the last row and the scale."""
     n, m = values.shape
     rows = n - order
     last, scale, y = _scaled(values)
@@ -140,7 +146,36 @@ def extrapolate_recurrence(values, order, ridge_rel):
                 line[s] = _max_nan(line[s], abs(2.0 * y[order - 1 + r, s] - y[order - 2 + r, s]
                                                 - target))
     out = np.empty(m)
+    better = np.empty(m, dtype=np.bool_)
     for s in range(m):
-        use = fit[s] < line[s] and abs(fitted[s]) <= 2.0
+        better[s] = fit[s] < line[s]
+        use = better[s] and abs(fitted[s]) <= 2.0
         out[s] = last[s] + scale[s] * (fitted[s] if use else 2.0 * y[n - 1, s] - y[n - 2, s])
+    return out, coef, better, last, scale
+
+
+@numba.njit(cache=True)
+def extrapolate_recurrence(values, order, ridge_rel):
+    """:func:`.acceleration.extrapolate_recurrence` (``ridge_rel``: its ``RIDGE``)."""
+    return fit_recurrence(values, order, ridge_rel)[0]
+
+
+@numba.njit(cache=True)
+def apply_recurrence(recent, coef, better, last, scale):
+    """:func:`.acceleration.apply_recurrence` on a fit's parts, ``recent`` its last ``order``
+    rows or more."""
+    n, m = recent.shape
+    order = coef.shape[0] - 1
+    y = np.empty((order, m))
+    for j in range(order):
+        for s in range(m):
+            y[j, s] = (recent[n - order + j, s] - last[s]) / (scale[s] if scale[s] > 0.0 else 1.0)
+    out = np.empty(m)
+    for s in range(m):
+        fitted = y[order - 1, s] * coef[0, s]
+        for k in range(1, order):
+            fitted += y[order - 1 - k, s] * coef[k, s]
+        fitted += 1.0 * coef[order, s]
+        use = better[s] and abs(fitted) <= 2.0
+        out[s] = last[s] + scale[s] * (fitted if use else 2.0 * y[order - 1, s] - y[order - 2, s])
     return out

@@ -221,14 +221,18 @@ class Recurrence:
 
     order: int = 6
     history: int = 24
+    #: fit every ``refit``-th window, the windows between extrapolated with the last fit's
+    #: coefficients (the fit's cost once per ``refit`` windows; 1: every window)
+    refit: int = 1
 
     def __post_init__(self):
         _count("Recurrence", "order", self.order, 1)
+        _count("Recurrence", "refit", self.refit, 1)
         # at least as many fitted rows (history - order) as unknowns (order + 1)
         _count("Recurrence", "history", self.history, 2 * self.order + 1)
 
     def build(self) -> acceleration.RecurrencePredictor:
-        return acceleration.RecurrencePredictor(self.order, self.history)
+        return acceleration.RecurrencePredictor(self.order, self.history, self.refit)
 
     @property
     def value(self) -> str:

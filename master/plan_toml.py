@@ -259,7 +259,8 @@ def _group_dict(g: Group) -> dict:
             d["end_inputs"] = list(c.end_inputs)
         if c.predictor is not default.predictor:
             d["predictor"] = ({"method": "recurrence", "order": c.predictor.order,
-                               "history": c.predictor.history}
+                               "history": c.predictor.history,
+                               **({"refit": c.predictor.refit} if c.predictor.refit != 1 else {})}
                               if isinstance(c.predictor, Recurrence) else c.predictor.value)
         if c.iterate_on is not default.iterate_on:
             d["iterate_on"] = c.iterate_on.value

@@ -224,6 +224,7 @@ def test_shipped_scenarios_plans():
         "aeroelastic", ["aero", "aero_fins", interface, "body"],
         coupling=Implicit(convergence=[Convergence("*", atol=1e-5, rtol=1e-3)],
                           acceleration=IQNILS(reuse=4), max_iterations=30,
+                          end_inputs=["aero", "aero_fins"],
                           predictor=recurrence, iterate_on=IterateOn.TORN)))
 
 
