@@ -313,6 +313,7 @@ class RecurrencePredictor(LinearPredictor):
         self.order, self.history, self.refit = order, history, refit
         self.keep = history + 1  # with the re-run window's own
         self._fit = None  # (window start it was fitted at, fit_recurrence's tuple)
+        self._spaced_times = None  # (h, times) of the last history found equally spaced
 
     def first_iterate(self, t: float, h: float, x: np.ndarray) -> np.ndarray:
         pts = self.points
@@ -320,9 +321,20 @@ class RecurrencePredictor(LinearPredictor):
             return pts[-1][1].copy()
         last = pts[-self.history:]
         if (len(last) < self.history or not self._same(last[-1][0], t)
-                or not _equally_spaced([p[0] for p in last], h)):
+                or not self._spaced([p[0] for p in last], h)):
             return super().first_iterate(t, h, x)
         return self._guess(t, h, last)
+
+    def _spaced(self, times: list, h: float) -> bool:
+        """:func:`_equally_spaced`, checking only the newest step when the other times are
+        those of the last history found equally spaced at ``h`` (a cache: no state)."""
+        seen = self._spaced_times
+        new = times[-2:] if seen is not None and seen[0] == h and seen[1][1:] == times[:-1] \
+            else times
+        if not _equally_spaced(new, h):
+            return False
+        self._spaced_times = (h, times)
+        return True
 
     def _guess(self, t: float, h: float, last: list) -> np.ndarray:
         """Fitted afresh when the last fit is ``refit`` windows old (or from another step, or

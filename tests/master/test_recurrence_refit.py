@@ -122,3 +122,19 @@ def test_refit_toml_round_trip():
         text = plan_to_toml(plan)
         assert ("refit = 3" in text) == (refit == 3)  # the default is not written
         assert plan_from_toml(tomllib.loads(text)["plan"]) == plan
+
+
+def test_spacing_cache_still_sees_an_uneven_step():
+    """The spacing check reuses the last equally spaced history's times: a history restored
+    with one step of another length inside is checked in full (the line's guess, not the
+    recurrence's), and the equally spaced one again takes the recurrence."""
+    values = _ringing(40)
+    pred, _ = _fed(1, 30, values)
+    good = pred.state()
+    assert np.array_equal(pred.first_iterate(15.0, 0.5, values[30]), _fresh(values, 30))
+    uneven = [(t + (0.1 if i < 10 else 0.0), v) for i, (t, v) in enumerate(good)]
+    pred.load_state(uneven)
+    line = values[30] + (values[30] - values[29])
+    assert np.array_equal(pred.first_iterate(15.0, 0.5, values[30]), line)
+    pred.load_state(good)
+    assert np.array_equal(pred.first_iterate(15.0, 0.5, values[30]), _fresh(values, 30))
