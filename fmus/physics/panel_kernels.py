@@ -3,8 +3,11 @@
 :func:`loads` has the signature and the result of :func:`.panel_aero.loads`. With numba
 installed (the optional ``fast`` extra) and not disabled by the environment variable
 ``HSV_NUMBA=0``, the per-panel work runs as one compiled pass
-(:mod:`.panel_kernels_numba`, equal to the numpy path to round-off: tests/physics/
-test_panel_kernels.py); otherwise :func:`.panel_aero.loads` runs, which stays the reference.
+(:mod:`.panel_kernels_numba`); otherwise :func:`.panel_aero.loads` runs, which stays the
+reference. The compiled pass takes the steady panel state from a per-freestream table by
+default (relative error on p, T, M2 below 1e-10 at Mach 2-12; ``HSV_AERO_TABLE=0`` or
+``loads(..., table=False)``: the exact per-panel state, equal to the numpy path to round-off:
+tests/physics/test_panel_kernels.py, test_panel_kernels_tables.py).
 :func:`surface_motion` and :func:`resultants` dispatch the same way to the work around the
 loads (control-surface and root motions, per-copy resultants, hinge moments), whose numpy
 reference is :mod:`.panel_kernels_surfaces`.
@@ -197,6 +200,31 @@ def _nu_table(gamma: float) -> np.ndarray:
     return out
 
 
+def _read_only(*arrays):
+    for a in arrays:
+        a.flags.writeable = False  # shared by a cache (and one compiled signature)
+    return arrays
+
+
+_EXACT = _read_only(np.zeros(8), np.zeros(8))  # par[0] = 0: no table
+
+
+@lru_cache(maxsize=8)  # the copies and the interface iterations repeat the freestream
+def _steady_table(mach: float, gamma: float):
+    """(table, params) of ``panel_kernels_numba.steady_table`` for this freestream (some
+    0.1 ms to build: 768 exact panel states)."""
+    k = _kernels()
+    up = _upstream(mach, gamma)
+    theta_max, x_max = up[0], np.sin(up[1]) ** 2
+    if not theta_max > 0.0:
+        return _EXACT
+    weak = k.weak_table(mach, gamma, theta_max, x_max)
+    inv_h = (k.WEAK_NODES - 1) / np.sqrt(theta_max)
+    nu_inv_h = (k.NU_NODES - 1) / np.cbrt(up[3])
+    return _read_only(*k.steady_table(mach, gamma, up, weak, inv_h, _nu_table(gamma),
+                                      nu_inv_h))
+
+
 def upstream_state(mach: float, gamma: float) -> np.ndarray:
     """What the per-panel solution needs of the freestream alone: theta_max, beta_max of the
     attached shock (2.13)-(2.17), nu(M1) (2.29), nu_max, theta_min (2.28) and the modified
@@ -205,13 +233,27 @@ def upstream_state(mach: float, gamma: float) -> np.ndarray:
     return _upstream(float(mach), float(gamma))
 
 
+def tabled() -> bool:
+    """Whether the compiled kernel takes the steady panel state from its per-call table
+    (``HSV_AERO_TABLE``, default 1; 0: the exact per-panel solution, the reference)."""
+    text = os.environ.get("HSV_AERO_TABLE", "1").strip()
+    if text not in ("0", "1"):
+        raise ValueError(f"HSV_AERO_TABLE = {text!r} is not 0 or 1 (the compiled aero kernels'"
+                         " steady-state table: 1 on, 0 the exact per-panel solution)")
+    return text == "1"
+
+
 def loads(vertices: np.ndarray, triangles: np.ndarray, *, mach: float, p_inf: float,
           alpha: float, beta: float, method: int = pa.SHOCK_EXPANSION,
           vertex_velocity: np.ndarray | None = None, a_inf: float = 1.0,
           ref_point: np.ndarray = np.zeros(3), gamma: float = 1.4,
-          compiled: bool | None = None) -> pa.Loads:
+          compiled: bool | None = None, table: bool | None = None) -> pa.Loads:
     """:func:`.panel_aero.loads`, through the compiled kernel if ``compiled`` (default: when
-    :func:`available`); ``compiled=True`` without numba raises ImportError."""
+    :func:`available`); ``compiled=True`` without numba raises ImportError. ``table``
+    (default :func:`tabled`): the compiled kernel's steady panel state from its per-call
+    table (``panel_kernels_numba.steady_table``: relative error on p, T, M2 below
+    ``TABLE_BOUND`` = 1e-10 for 2 <= M <= 12, exact elsewhere) instead of per panel; the
+    numpy path is always exact."""
     kernels = _select(compiled)
     if kernels is None:
         return pa.loads(vertices, triangles, mach=mach, p_inf=p_inf, alpha=alpha, beta=beta,
@@ -231,7 +273,9 @@ def loads(vertices: np.ndarray, triangles: np.ndarray, *, mach: float, p_inf: fl
         kernels.surface_loads, x, np.ascontiguousarray(triangles), vel,
         pa.wind_axes(alpha, beta)[0], 1.0 / a_inf, np.asarray(ref_point, dtype=float),
         int(method), float(mach), float(gamma), float(p_inf), upstream_state(mach, gamma),
-        _nu_table(float(gamma)), centroids, normals, areas, p, T, M, regime, f)
+        _nu_table(float(gamma)), *(_steady_table(float(mach), float(gamma)) if (
+            tabled() if table is None else table) else _EXACT), centroids, normals, areas, p,
+        T, M, regime, f)
     return pa.Loads(force, moment, f, p, T, M, regime, pa.PanelGeometry(centroids, normals, areas))
 
 

@@ -14,6 +14,18 @@ function from one of gamma (:func:`nu_table`, the same Halley iteration and stop
 roots are the same to rounding (to their conditioning, and better than the closed form within
 1e-6 of theta_max), at a third and a half of the cost per panel.
 
+By default (``panel_kernels``: ``HSV_AERO_TABLE``, ``table=``) even those roots are not
+solved per panel: at one freestream (M, gamma) the steady state (p2/p_inf, T2/T_inf, M2) is a
+function of the inclination alone, so :func:`steady_table` tabulates it per freestream (768
+exact panel states, some 0.1 ms, kept for the last few freestreams) in three pieces that end at
+the regime boundaries, and a panel interpolates (quintic) in its regime's piece; the regime
+tests stay the exact ones, the detached and separated states and the panels within a small
+band of theta_max or theta_min are exact. Relative error on p, T, M2 below TABLE_BOUND = 1e-10
+for 2 <= M <= 12, gamma 1.1-1.67 (measured at most 6.1e-11; exact outside that Mach range);
+the unsteady piston correction is applied per panel on top, as before. The IC3X body's
+evaluation: 200 -> 130-140 ns per panel on one thread. With the table off the kernel is the
+numpy reference's twin to round-off, as described above.
+
 :func:`surface_loads` runs in parallel (``prange`` over chunks of panels) with results
 independent of the number of threads: per-panel values are computed alone, the force and moment
 sums are taken per fixed chunk of :data:`CHUNK` panels and the chunks' sums are added serially
@@ -158,9 +170,15 @@ def _inverse_nu_from_table(nu, g, nu_max, tab, inv_h):
         return 1.0
     if nu >= nu_max:
         return math.inf
-    y = _cubic(tab, np.cbrt(nu) * inv_h)
-    t = _tan_mach_angle(nu, g, (1.0 - y) / y if y > 0.0 else _tan_start(nu, g), 0)
+    t = _tan_from_table(nu, g, tab, inv_h)
     return math.sqrt(1.0 + t * t) / t
+
+
+@numba.njit(**_JIT)
+def _tan_from_table(nu, g, tab, inv_h):
+    """tan(Mach angle) of :func:`_inverse_nu_from_table` (0 < nu < nu_max)."""
+    y = _cubic(tab, np.cbrt(nu) * inv_h)
+    return _tan_mach_angle(nu, g, (1.0 - y) / y if y > 0.0 else _tan_start(nu, g), 0)
 
 
 @numba.njit(**_JIT)
@@ -271,14 +289,137 @@ def _steady_panel(m, th, s, g, theta_max, beta_max, nu1, nu_max, theta_min, weak
     return t21 ** (g / (g - 1.0)), t21, m2, EXPANSION
 
 
+#: nodes per piece of the per-call steady-state table (:func:`steady_table`): three pieces
+#: (oblique near theta = 0, oblique up to theta_max, expansion) of quintic interpolation;
+#: its measured error on p, T, M2 is below :data:`TABLE_BOUND` for M in [TABLE_M_MIN,
+#: TABLE_M_MAX], gamma 1.1-1.67 (tests/physics/test_panel_kernels_tables.py; with 192 nodes
+#: 3.2e-10 at gamma 1.1, M 12, and 1.4e-10 at gamma 1.4, M 2: above it); 3 x 256 exact
+#: panel states cost some 0.1 ms per freestream (panel_kernels keeps the last few)
+TABLE_NODES = 256
+#: the stated relative error bound of the table on p/p_inf, T/T_inf and M2 (what the tests
+#: check; measured at most 6.1e-11, at gamma 1.1 and M 12; 8e-12 at gamma 1.4)
+TABLE_BOUND = 1e-10
+#: the freestream Mach numbers the table is used at (outside: the exact per-panel solution;
+#: above, the oblique shock varies on a scale 1/M in theta near the Mach wave that 192 nodes
+#: no longer resolve to the bound)
+TABLE_M_MIN, TABLE_M_MAX = 2.0, 12.0
+#: expansion panels within this many radians of theta_min (the nu_max end, where M2 -> inf
+#: and p -> 0) use the exact solution: there even the exact one is conditioned only to
+#: eps nu_max / (theta - theta_min)
+TABLE_EXP_BAND = 1e-3
+#: oblique panels within this many radians of theta_max (the detachment: the weak and strong
+#: roots merge, the exact Newton iteration converges only linearly and the root is
+#: conditioned like (theta_max - theta)^(-1/2)) use the exact solution too
+TABLE_DET_BAND = 1e-6
+
+
+@numba.njit(**_JIT)
+def _quintic(tab, base, n, r):
+    """Lagrange's quintic through the six nodes tab[base + j .. base + j + 5] (unit spacing,
+    ``n`` nodes in the piece) around ``r`` (in node units, 0 <= r <= n - 1)."""
+    j = min(max(int(r) - 2, 0), n - 6)
+    r -= j
+    d0, d1, d2, d3, d4, d5 = r, r - 1.0, r - 2.0, r - 3.0, r - 4.0, r - 5.0
+    a2 = d0 * d1  # w_k = (prod of d_l, l < k) (prod of d_l, l > k) / prod (k - l)
+    a3 = a2 * d2
+    a4 = a3 * d3
+    b3 = d4 * d5
+    b2 = d3 * b3
+    b1 = d2 * b2
+    k = base + j
+    return ((a4 * d4 * tab[k + 5] - d1 * b1 * tab[k]) * (1.0 / 120.0)
+            + (d0 * b1 * tab[k + 1] - a4 * d5 * tab[k + 4]) * (1.0 / 24.0)
+            + (a3 * b3 * tab[k + 3] - a2 * b2 * tab[k + 2]) * (1.0 / 12.0))
+
+
+@numba.njit(**_JIT)
+def steady_table(m, g, upstream, weak, inv_h, nu_tab, nu_inv_h):
+    """The steady panel state of one freestream (M, gamma) as tables of the inclination (what
+    :func:`_steady_panel` computes per panel, seed Table 2.1: at one freestream a function of
+    theta alone), so that a panel interpolates instead of solving the weak-shock relation
+    (2.23)-(2.27) or inverting Prandtl-Meyer (2.31). Three pieces of TABLE_NODES uniform
+    nodes, each ending at a regime boundary (no interpolation across one):
+
+    * [0, a], a = min(theta_max/2, 3/M), uniform in theta: X = sin^2(beta) of the weak shock
+      (near the Mach wave X varies on a scale 1/M of theta);
+    * [a, theta_max], uniform in u = sqrt(theta_max - theta): X (smooth in u up to the
+      detachment, where the weak and strong roots merge, X_max - X ~ u);
+    * [theta_min, 0], uniform in theta: q = tan(mu2) / (theta - theta_min) (tan(mu2) vanishes
+      like nu_max - nu = theta - theta_min; q is smooth and 1/(K^2 - 1) at theta_min).
+
+    Node values are the exact per-panel roots (:func:`_weak_from_table`, :func:`_tan_from_table`).
+    The expansion piece starts at e = max(theta_min, -pi/2) (no panel is inclined below -pi/2;
+    gamma near 1 has theta_min below it). Returns (tab, params): params = (use, the lowest
+    tabled theta max(theta_min + TABLE_EXP_BAND, -pi/2), a, nodes per unit theta on [0, a],
+    sqrt(theta_max - a), nodes per unit u, e, nodes per unit theta on [e, 0]); use = 0 (the
+    table is not built) outside TABLE_M_MIN..TABLE_M_MAX."""
+    n = TABLE_NODES
+    tab = np.zeros(3 * n)
+    par = np.zeros(8)
+    if not TABLE_M_MIN <= m <= TABLE_M_MAX:
+        return tab, par
+    theta_max, nu1, theta_min = upstream[0], upstream[2], upstream[4]
+    sb = math.sin(upstream[1])
+    x_max = sb * sb
+    a = min(0.5 * theta_max, 3.0 / m)
+    uc = math.sqrt(theta_max - a)
+    e = max(theta_min, -_HALF_PI)
+    par[0], par[1] = 1.0, max(theta_min + TABLE_EXP_BAND, -_HALF_PI)
+    par[2], par[3] = a, (n - 1) / a
+    par[4], par[5], par[6], par[7] = uc, (n - 1) / uc, e, (n - 1) / (-e)
+    tab[0] = 1.0 / (m * m)  # the Mach wave
+    tab[n] = x_max  # the detachment
+    k2 = (g + 1.0) / (g - 1.0)
+    # q at e: its limit 1/(K^2 - 1) at nu_max, or the exact root above nu_max
+    tab[2 * n] = 1.0 / (k2 - 1.0) if e == theta_min else _tan_from_table(
+        nu1 - e, g, nu_tab, nu_inv_h) / (e - theta_min)
+    for j in range(1, n):
+        f = j / (n - 1)
+        th = a * f
+        tab[j] = _weak_from_table(m, math.sin(th), th, g, theta_max, x_max, weak, inv_h)
+        th = theta_max - (uc * f) ** 2
+        tab[n + j] = _weak_from_table(m, math.sin(th), th, g, theta_max, x_max, weak, inv_h)
+        th = e * (1.0 - f)
+        d = th - theta_min
+        tab[2 * n + j] = _tan_from_table(nu1 - th, g, nu_tab, nu_inv_h) / d
+    return tab, par
+
+
+@numba.njit(**_JIT)
+def _steady_from_table(m, th, s, g, upstream, weak, inv_h, nu_tab, nu_inv_h, steady, par):
+    """:func:`_steady_panel` from :func:`steady_table` (``steady``, ``par``) where it holds:
+    the same regime (its exact tests), the oblique and expansion states interpolated (quintic)
+    in their piece, the rest exact (detached: closed form; separated; panels within
+    TABLE_EXP_BAND of theta_min or TABLE_DET_BAND of theta_max; no table at this Mach). Relative error on p, T, M2
+    below TABLE_BOUND (tests/physics/test_panel_kernels_tables.py)."""
+    theta_max, theta_min = upstream[0], upstream[4]
+    n = TABLE_NODES
+    if par[0] != 0.0 and par[1] <= th <= theta_max - TABLE_DET_BAND:
+        if th > 0.0:
+            if th < par[2]:
+                x = _quintic(steady, 0, n, th * par[3])
+            else:
+                x = _quintic(steady, n, n, math.sqrt(theta_max - th) * par[5])
+            p, t, m2 = _shock_state(m, x, g)
+            return p, t, m2, OBLIQUE
+        d = th - theta_min
+        tn = _quintic(steady, 2 * n, n, (th - par[6]) * par[7]) * d
+        m2 = math.sqrt(1.0 + tn * tn) / tn
+        t21 = (1.0 + 0.5 * (g - 1.0) * m * m) / (1.0 + 0.5 * (g - 1.0) * m2 * m2)
+        return t21 ** (g / (g - 1.0)), t21, m2, EXPANSION
+    return _steady_panel(m, th, s, g, upstream[0], upstream[1], upstream[2], upstream[3],
+                         upstream[4], weak, inv_h, nu_tab, nu_inv_h)
+
+
 @numba.njit(inline="always", **_JIT)  # into the loop: a call would pass 19 arrays
 def _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream, weak, inv_h,
-                nu_tab, nu_inv_h, centroids, normals, areas, p_out, t_out, m_out, regime, f_out):
+                nu_tab, nu_inv_h, steady, par, centroids, normals, areas, p_out, t_out, m_out,
+                regime, f_out):
     """Panel ``i``: geometry, inclination, piston velocity, pressure and the panel force
     f = -(p - p_inf) A n, into the output arrays. ``upstream``: (theta_max, beta_max, nu1,
     nu_max, theta_min, Newtonian Cp_max); ``weak``, ``inv_h``: the call's :func:`weak_table`,
-    ``nu_tab``, ``nu_inv_h``: :func:`nu_table` of ``g``.
-    Scalars only: no small arrays allocated per panel."""
+    ``nu_tab``, ``nu_inv_h``: :func:`nu_table` of ``g``; ``steady``, ``par``: the call's
+    :func:`steady_table` (par[0] = 0: the exact state). Scalars only: no small arrays allocated per panel."""
     third = 1.0 / 3.0
     i0, i1, i2 = tri[i, 0], tri[i, 1], tri[i, 2]
     ax, ay, az = x[i0, 0], x[i0, 1], x[i0, 2]
@@ -294,8 +435,8 @@ def _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream, wea
     th = math.asin(s)
     w = ((vel[i0, 0] + vel[i1, 0] + vel[i2, 0]) * n0 + (vel[i0, 1] + vel[i1, 1] + vel[i2, 1])
          * n1 + (vel[i0, 2] + vel[i1, 2] + vel[i2, 2]) * n2) * third * inv_a
-    p, t, m2, reg = _steady_panel(m, th, s, g, upstream[0], upstream[1], upstream[2],
-                                  upstream[3], upstream[4], weak, inv_h, nu_tab, nu_inv_h)
+    p, t, m2, reg = _steady_from_table(m, th, s, g, upstream, weak, inv_h, nu_tab, nu_inv_h,
+                                       steady, par)
     if method == SHOCK_EXPANSION:  # (2.40)-(2.42) on the local state
         if reg != SEPARATED:
             x2 = w / math.sqrt(t) if t > 0.0 else 0.0
@@ -334,9 +475,10 @@ def _add_resultant(out, f, centroids, ref, lo, hi):
 
 @numba.njit(**_PARALLEL)
 def surface_loads(x, tri, vel, v_dir, inv_a, ref, method, m, g, p_inf, upstream, nu_tab,
-                  centroids, normals, areas, p_out, t_out, m_out, regime, f_out):
+                  steady, par, centroids, normals, areas, p_out, t_out, m_out, regime, f_out):
     """The panels in parallel (:func:`_panel_load`, results into the preallocated output
-    arrays; ``nu_tab``: :func:`nu_table` of ``g``, the weak-shock table is built here);
+    arrays; ``nu_tab``: :func:`nu_table` of ``g``; ``steady``, ``par``: :func:`steady_table`
+    of the freestream, or par[0] = 0 for the exact state; the weak-shock table is built here);
     returns the (force, moment about ``ref``) sums, taken per :data:`CHUNK` of panels
     and the chunks' sums added in order: the same bits for any number of threads."""
     n = tri.shape[0]
@@ -350,8 +492,8 @@ def surface_loads(x, tri, vel, v_dir, inv_a, ref, method, m, g, p_inf, upstream,
         lo, hi = k * CHUNK, min((k + 1) * CHUNK, n)
         for i in range(lo, hi):
             _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream, weak,
-                        inv_h, nu_tab, nu_inv_h, centroids, normals, areas, p_out, t_out,
-                        m_out, regime, f_out)
+                        inv_h, nu_tab, nu_inv_h, steady, par, centroids, normals, areas, p_out,
+                        t_out, m_out, regime, f_out)
         _add_resultant(partial[k], f_out, centroids, ref, lo, hi)
     total = np.zeros(6)
     for k in range(n_chunks):

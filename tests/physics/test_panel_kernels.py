@@ -3,13 +3,16 @@
 Every aero dataset the catalog ships (IC3X body, fin, vehicle; cruiser body, elevon, rudder,
 vehicle; the flutter panels), deformed by its mode shapes and moving (body rates and mode
 rates), with each of the three pressure methods, at flight conditions that put panels in all
-four shock-expansion regimes. The kernel evaluates the same formulas per panel instead of per
+four shock-expansion regimes. With its steady-state table off (``table=False``, as
+``HSV_AERO_TABLE=0``) the kernel evaluates the same formulas per panel instead of per
 gathered regime, with fastmath off, so the two agree to round-off: per-panel quantities to
 1e-12 relative (the local Mach number near the vacuum limit to its conditioning, below), force
 and moment sums to 1e-12 of the sum of the panel forces' magnitudes (the resultant can cancel,
 so its own size is no scale; the sums are taken in another order). The same for the work
 around the loads that the kernels also do: the deformation by the mode shapes, the generalised
-forces Phi^T F and the heating stations' edge conditions.
+forces Phi^T F and the heating stations' edge conditions. With the table on (the compiled
+default) the panel states and loads are within its stated bound of the exact ones on every
+dataset at Mach 3-10 (test_table_within_its_bound_on_every_dataset).
 
 The compiled kernels run in parallel; their results are the same bits for any number of
 threads (a subprocess with numba's pool at 3 threads, run on 1, 2 and 3 of them).
@@ -67,7 +70,7 @@ def test_compiled_equals_numpy_on_every_dataset(built, name):
             kw = dict(mach=mach, p_inf=3000.0, alpha=alpha, beta=beta, method=method,
                       vertex_velocity=vel, a_inf=300.0, ref_point=ref)
             a = pk.loads(x, tri, compiled=False, **kw)
-            b = pk.loads(x, tri, compiled=True, **kw)
+            b = pk.loads(x, tri, compiled=True, table=False, **kw)
             np.testing.assert_array_equal(a.regime, b.regime)
             for q in ("p_ratio", "T_ratio"):
                 np.testing.assert_allclose(getattr(b, q), getattr(a, q), rtol=1e-12,
@@ -95,7 +98,7 @@ def test_compiled_equals_numpy_on_every_dataset(built, name):
     print(f"{name}: {len(tri)} panels, worst |dF|/sum|f| per method {worst}")
 
 
-def _around_the_loads(data, compiled):
+def _around_the_loads(data, compiled, table=None):
     """The deformation by the shapes (amplitudes and rates), the generalised forces of the
     loads on the deformed surface, the stations' edge conditions: what the aero slave asks of
     the kernels besides the loads, on one copy of the dataset."""
@@ -108,7 +111,7 @@ def _around_the_loads(data, compiled):
     eta, eta_dot = (0.01 * size / reach * rng.uniform(-1, 1, (2, 1, n_m)))
     x, vel = pk.deformation(x0[None], flat, eta, 100.0 * eta_dot, compiled=compiled)
     lo = pk.loads(x[0], tri, mach=6.0, p_inf=3000.0, alpha=0.3, beta=0.1, vertex_velocity=vel[0],
-                  a_inf=300.0, ref_point=data["ref_point"], compiled=compiled)
+                  a_inf=300.0, ref_point=data["ref_point"], compiled=compiled, table=table)
     phi = ((modes[:, tri[:, 0]] + modes[:, tri[:, 1]] + modes[:, tri[:, 2]]) / 3.0).reshape(
         1, n_m, 3 * len(tri))
     q = pk.modal_forces(phi, lo.panel_forces[None], compiled=compiled)
@@ -125,7 +128,7 @@ def test_compiled_equals_numpy_around_the_loads(built, name):
     1e-12 of the sum of the magnitudes of its terms, the edge conditions to 1e-12 relative (a
     mean of positive terms: the panels' own round-off differences, above, carry into them)."""
     data = _dataset(built, name)
-    a, b = (_around_the_loads(data, flag) for flag in (False, True))
+    a, b = (_around_the_loads(data, flag, table=False) for flag in (False, True))
     for q in ("x", "vel"):
         np.testing.assert_allclose(b[q], a[q], rtol=0, atol=1e-13 * np.abs(a[q]).max(),
                                    err_msg=q)
@@ -133,6 +136,58 @@ def test_compiled_equals_numpy_around_the_loads(built, name):
     np.testing.assert_array_less(np.abs(b["q"] - a["q"]), 1e-12 * terms + 1e-300)
     np.testing.assert_allclose(b["edge"], a["edge"], rtol=1e-12, atol=0)
     assert len(data["modes"]) == 0 or np.abs(a["x"] - data["vertices"]).max() > 0
+
+
+TABLE_CONDITIONS = [(m, alpha, beta) for m in (3.0, 4.5, 6.0, 8.0, 10.0)
+                    for alpha, beta in ((0.04, 0.01), (0.5, -0.2), (-0.9, 0.3))]
+
+
+def _relative(exact, table):
+    """max |table/exact - 1| where exact is finite and nonzero; elsewhere the two equal."""
+    ok = np.isfinite(exact) & (exact != 0.0)
+    np.testing.assert_array_equal(table[~ok], exact[~ok])
+    return np.abs(table[ok] / exact[ok] - 1.0).max(initial=0.0)
+
+
+@pytest.mark.parametrize("name", AERO_FMUS)
+def test_table_within_its_bound_on_every_dataset(built, name):
+    """The steady-state table (the compiled default) against the exact compiled state on every
+    dataset, deformed, shock-expansion, Mach 3-10, cruise to steep angles (all four regimes).
+    At rest: regimes the same, p/p_inf, T/T_inf, M2 within TABLE_BOUND = 1e-10 relative
+    (measured at most 7.8e-12, IC3X body). Moving (the piston correction (2.40)-(2.42) on the steady
+    state): T, M2 the same way; p = p_s (1 + P(x2)), x2 = w/sqrt(T), differs by dp_s (1 + P)
+    + p_s P'(x2) x2 dT/(2T), so within 2 TABLE_BOUND of max(p, p_s) (where 1 + P nearly
+    vanishes, on the lee, p's relative error is amplified: 1.6e-10 measured at p = 1e-13 on
+    the cruiser body); panel forces within that times p_inf A (the error is p's, not that of
+    p - p_inf, which cancels near p_inf), force and moment within its sum (times the arm)."""
+    data = _dataset(built, name)
+    x, vel = _deformed(data, np.random.default_rng(13))
+    tri, ref = data["triangles"], data["ref_point"]
+    bound = pk._kernels().TABLE_BOUND
+    worst = 0.0
+    for mach, alpha, beta in TABLE_CONDITIONS:
+        kw = dict(mach=mach, p_inf=3000.0, alpha=alpha, beta=beta, a_inf=300.0, ref_point=ref,
+                  compiled=True)
+        rest = pk.loads(x, tri, table=False, **kw)
+        a, b = (pk.loads(x, tri, table=flag, vertex_velocity=vel, **kw) for flag in (False, True))
+        rest_b = pk.loads(x, tri, table=True, **kw)
+        np.testing.assert_array_equal(a.regime, b.regime)
+        np.testing.assert_array_equal(rest.regime, rest_b.regime)
+        for q in ("p_ratio", "T_ratio", "mach"):
+            rel = _relative(getattr(rest, q), getattr(rest_b, q))
+            assert rel <= bound, (name, mach, alpha, q, rel)
+            worst = max(worst, rel)
+        for q in ("T_ratio", "mach"):
+            assert _relative(getattr(a, q), getattr(b, q)) <= bound, (name, mach, alpha, q)
+        p_scale = 2.0 * bound * np.maximum(a.p_ratio, rest.p_ratio)
+        np.testing.assert_array_less(np.abs(b.p_ratio - a.p_ratio), p_scale + 1e-300)
+        load = p_scale * 3000.0 * a.geometry.areas
+        np.testing.assert_array_less(np.abs(b.panel_forces - a.panel_forces).max(axis=1),
+                                     load + 1e-300)
+        np.testing.assert_allclose(b.force, a.force, rtol=0, atol=load.sum())
+        arm = np.ptp(x, axis=0).max()
+        np.testing.assert_allclose(b.moment, a.moment, rtol=0, atol=load.sum() * arm)
+    print(f"{name}: {len(tri)} panels, worst relative steady table error {worst:.1e}")
 
 
 def test_station_sums_equal_scipy_product_bit_for_bit():

@@ -14,6 +14,10 @@ checked, over the whole range of the FMUs' inputs (gamma 1.01-1.67, M up to 50):
 * Prandtl-Meyer: the Mach number equals the numpy reference's (``gas_dynamics``, started from
   the bounds) to rounding times the conditioning dM/M ~ dnu/(nu_max - nu), including the ends
   nu = 0, 1e-30, nu_max and beyond.
+
+And the optional per-freestream table of the whole steady panel state (``steady_table``, the
+compiled path's default, ``HSV_AERO_TABLE=0`` / ``table=False`` the exact reference): against
+the exact per-panel state over every regime and its boundaries, its stated bound TABLE_BOUND.
 """
 from __future__ import annotations
 
@@ -125,11 +129,95 @@ def test_inverse_nu_from_table_equals_the_reference(kernels, g):
 def test_table_starts_cover_mach_one_and_gamma_change(kernels):
     """At M = 1 (theta_max = 0: no attached shock, no oblique panel, a table of one point) and
     for two gammas in a row (the per-gamma table is cached by gamma) the compiled loads equal
-    the numpy reference's to round-off."""
+    the numpy reference's to round-off (the steady-state table off: the exact path)."""
     x = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
     tri = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
     for mach, g in [(1.0, 1.4), (5.0, 1.4), (5.0, 1.1), (1.0, 1.1)]:
         kw = dict(mach=mach, p_inf=1e3, alpha=0.1, beta=0.05, gamma=g)
-        a, b = pa.loads(x, tri, **kw), pk.loads(x, tri, compiled=True, **kw)
+        a, b = pa.loads(x, tri, **kw), pk.loads(x, tri, compiled=True, table=False, **kw)
         np.testing.assert_allclose(b.p_ratio, a.p_ratio, rtol=1e-12, err_msg=str(kw))
         np.testing.assert_allclose(b.mach, a.mach, rtol=1e-12, err_msg=str(kw))
+
+
+def _steady_pair(k, m, g, theta):
+    """(exact, from the steady table) (p, T, M2, regime) at each of ``theta``."""
+    up = pk.upstream_state(m, g)
+    steady, par = pk._steady_table(m, g)
+    theta_max, x_max = up[0], math.sin(up[1]) ** 2
+    weak = k.weak_table(m, g, theta_max, x_max)
+    inv_h = (k.WEAK_NODES - 1) / math.sqrt(theta_max)
+    nu_tab, nu_inv_h = pk._nu_table(g), (k.NU_NODES - 1) / np.cbrt(up[3])
+    exact = np.array([k._steady_panel(m, t, math.sin(t), g, *up[:5], weak, inv_h, nu_tab,
+                                      nu_inv_h) for t in theta])
+    table = np.array([k._steady_from_table(m, t, math.sin(t), g, up, weak, inv_h, nu_tab,
+                                           nu_inv_h, steady, par) for t in theta])
+    return exact, table, par
+
+
+def _all_inclinations(m, g):
+    """[-pi/2, pi/2] uniform, and clustered (1e-16..1 relative) at both sides of theta_max,
+    theta = 0, theta_min (and the exact bands' edges), the split a of the oblique pieces."""
+    theta_max, theta_min = pk.upstream_state(m, g)[[0, 4]]
+    d = np.logspace(-16, 0, 120)
+    a = min(0.5 * theta_max, 3.0 / m)
+    th = np.r_[np.linspace(-0.5 * np.pi, 0.5 * np.pi, 2001), theta_max * (1.0 - d),
+               theta_max * (1.0 + d), theta_max - 1e-6 * (1.0 + d), theta_max * d, -d,
+               theta_min * (1.0 - d), theta_min * (1.0 + d), theta_min + 1e-3 * (1.0 + d),
+               a * (1.0 - d), a * (1.0 + d), 0.0, theta_max, theta_min, a]
+    return th[np.abs(th) <= 0.5 * np.pi]
+
+
+@pytest.mark.parametrize("g", (1.1, 1.2, 1.4, 1.67))
+def test_steady_table_within_its_bound_over_every_regime(kernels, g):
+    """p/p_inf, T/T_inf, M2 from the table within TABLE_BOUND = 1e-10 relative of the exact
+    per-panel state, the regime the same, at M 2-12 (the table's range) over every
+    inclination, boundaries included (measured at most 6.1e-11, at gamma 1.1 and M 12; at
+    gamma 1.4 8e-12: what is left there is the exact roots' own conditioning next to the
+    exact bands)."""
+    bound = kernels.TABLE_BOUND
+    assert bound == 1e-10
+    for m in (2.0, 3.0, 4.5, 6.0, 8.0, 10.0, 12.0):
+        exact, table, par = _steady_pair(kernels, m, g, _all_inclinations(m, g))
+        assert par[0] == 1.0
+        np.testing.assert_array_equal(table[:, 3], exact[:, 3])
+        assert {0, 1, 2}.issubset(set(exact[:, 3].tolist())), (m, g)
+        for j, q in enumerate(("p", "T", "M2")):
+            e, t = exact[:, j], table[:, j]
+            np.testing.assert_array_equal(np.isfinite(t), np.isfinite(e))
+            ok = np.isfinite(e) & (e != 0.0)
+            rel = np.abs(t[ok] / e[ok] - 1.0)
+            assert rel.max() <= bound, (m, g, q, rel.max())
+            np.testing.assert_array_equal(t[~ok], e[~ok])
+
+
+def test_steady_table_only_in_its_mach_range(kernels):
+    """Outside M 2-12 no table is built (par[0] = 0) and the state is the exact one, bit for
+    bit; at M = 1 (no attached shock) neither."""
+    for m in (1.0, 1.5, 1.99, 12.01, 20.0):
+        th = np.linspace(-0.5 * np.pi, 0.5 * np.pi, 301)
+        if m > 1.0:
+            exact, table, par = _steady_pair(kernels, m, 1.4, th)
+            assert par[0] == 0.0
+            np.testing.assert_array_equal(table, exact)
+        else:
+            assert pk._steady_table(m, 1.4)[1][0] == 0.0
+
+
+def test_table_switch(kernels, monkeypatch):
+    """HSV_AERO_TABLE (default 1) and ``table=``: on, the loads differ from the exact ones by
+    round-off-level amounts only; off (0 or table=False), the exact state."""
+    x = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    tri = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    kw = dict(mach=5.0, p_inf=1e3, alpha=0.1, beta=0.05, compiled=True)
+    monkeypatch.delenv("HSV_AERO_TABLE", raising=False)
+    assert pk.tabled()
+    on, off = pk.loads(x, tri, **kw), pk.loads(x, tri, table=False, **kw)
+    monkeypatch.setenv("HSV_AERO_TABLE", "0")
+    assert not pk.tabled()
+    np.testing.assert_array_equal(pk.loads(x, tri, **kw).p_ratio, off.p_ratio)
+    np.testing.assert_array_equal(pk.loads(x, tri, table=True, **kw).p_ratio, on.p_ratio)
+    np.testing.assert_allclose(on.p_ratio, off.p_ratio, rtol=kernels.TABLE_BOUND)
+    assert not np.array_equal(on.p_ratio, off.p_ratio)  # the table is used
+    monkeypatch.setenv("HSV_AERO_TABLE", "yes")
+    with pytest.raises(ValueError, match="HSV_AERO_TABLE"):
+        pk.loads(x, tri, **kw)
