@@ -21,10 +21,11 @@ exact panel states, some 0.1 ms, kept for the last few freestreams) in three pie
 the regime boundaries, and a panel interpolates (quintic) in its regime's piece; the regime
 tests stay the exact ones, the detached and separated states and the panels within a small
 band of theta_max or theta_min are exact. Relative error on p, T, M2 below TABLE_BOUND = 1e-10
-for 2 <= M <= 12, gamma 1.1-1.67 (measured at most 6.1e-11; exact outside that Mach range);
-the unsteady piston correction is applied per panel on top, as before. The IC3X body's
-evaluation: 200 -> 130-140 ns per panel on one thread. With the table off the kernel is the
-numpy reference's twin to round-off, as described above.
+for 2 <= M <= 12, gamma 1.1-1.67 (measured at most 6.4e-11; exact outside that Mach range);
+the unsteady piston correction is applied per panel on top, as before. The IC3X body's loads:
+200 -> 110 ns per panel on one thread (an oblique panel interpolates p, T, M2 directly; an
+expansion panel tan(mu2), then M2, T and p = T^(g/(g-1)) exactly). With the table off the
+kernel is the numpy reference's twin to round-off, as described above.
 
 :func:`surface_loads` runs in parallel (``prange`` over chunks of panels) with results
 independent of the number of threads: per-panel values are computed alone, the force and moment
@@ -297,7 +298,7 @@ def _steady_panel(m, th, s, g, theta_max, beta_max, nu1, nu_max, theta_min, weak
 #: panel states cost some 0.1 ms per freestream (panel_kernels keeps the last few)
 TABLE_NODES = 256
 #: the stated relative error bound of the table on p/p_inf, T/T_inf and M2 (what the tests
-#: check; measured at most 6.1e-11, at gamma 1.1 and M 12; 8e-12 at gamma 1.4)
+#: check; measured at most 6.4e-11, at gamma 1.1 and M 12; 8e-12 at gamma 1.4)
 TABLE_BOUND = 1e-10
 #: the freestream Mach numbers the table is used at (outside: the exact per-panel solution;
 #: above, the oblique shock varies on a scale 1/M in theta near the Mach wave that 192 nodes
@@ -314,9 +315,9 @@ TABLE_DET_BAND = 1e-6
 
 
 @numba.njit(**_JIT)
-def _quintic(tab, base, n, r):
-    """Lagrange's quintic through the six nodes tab[base + j .. base + j + 5] (unit spacing,
-    ``n`` nodes in the piece) around ``r`` (in node units, 0 <= r <= n - 1)."""
+def _quintic_weights(n, r):
+    """(first node j, Lagrange's weights w0..w5) of the quintic through the six nodes j..j+5
+    of a piece of ``n`` unit-spaced nodes around ``r`` (in node units, 0 <= r <= n - 1)."""
     j = min(max(int(r) - 2, 0), n - 6)
     r -= j
     d0, d1, d2, d3, d4, d5 = r, r - 1.0, r - 2.0, r - 3.0, r - 4.0, r - 5.0
@@ -326,10 +327,31 @@ def _quintic(tab, base, n, r):
     b3 = d4 * d5
     b2 = d3 * b3
     b1 = d2 * b2
+    return (j, -d1 * b1 * (1.0 / 120.0), d0 * b1 * (1.0 / 24.0), -a2 * b2 * (1.0 / 12.0),
+            a3 * b3 * (1.0 / 12.0), -a4 * d5 * (1.0 / 24.0), a4 * d4 * (1.0 / 120.0))
+
+
+@numba.njit(**_JIT)
+def _quintic(tab, base, n, r):
+    """The quintic of :func:`_quintic_weights` through tab[base + j .. base + j + 5]."""
+    j, w0, w1, w2, w3, w4, w5 = _quintic_weights(n, r)
     k = base + j
-    return ((a4 * d4 * tab[k + 5] - d1 * b1 * tab[k]) * (1.0 / 120.0)
-            + (d0 * b1 * tab[k + 1] - a4 * d5 * tab[k + 4]) * (1.0 / 24.0)
-            + (a3 * b3 * tab[k + 3] - a2 * b2 * tab[k + 2]) * (1.0 / 12.0))
+    return (w0 * tab[k] + w1 * tab[k + 1] + w2 * tab[k + 2] + w3 * tab[k + 3]
+            + w4 * tab[k + 4] + w5 * tab[k + 5])
+
+
+@numba.njit(**_JIT)
+def _quintic3(tab, base, n, r):
+    """:func:`_quintic` of three interleaved tables, tab[base + 3 i + c], c = 0, 1, 2."""
+    j, w0, w1, w2, w3, w4, w5 = _quintic_weights(n, r)
+    k = base + 3 * j
+    out0 = (w0 * tab[k] + w1 * tab[k + 3] + w2 * tab[k + 6] + w3 * tab[k + 9]
+            + w4 * tab[k + 12] + w5 * tab[k + 15])
+    out1 = (w0 * tab[k + 1] + w1 * tab[k + 4] + w2 * tab[k + 7] + w3 * tab[k + 10]
+            + w4 * tab[k + 13] + w5 * tab[k + 16])
+    out2 = (w0 * tab[k + 2] + w1 * tab[k + 5] + w2 * tab[k + 8] + w3 * tab[k + 11]
+            + w4 * tab[k + 14] + w5 * tab[k + 17])
+    return out0, out1, out2
 
 
 @numba.njit(**_JIT)
@@ -340,21 +362,22 @@ def steady_table(m, g, upstream, weak, inv_h, nu_tab, nu_inv_h):
     (2.23)-(2.27) or inverting Prandtl-Meyer (2.31). Three pieces of TABLE_NODES uniform
     nodes, each ending at a regime boundary (no interpolation across one):
 
-    * [0, a], a = min(theta_max/2, 3/M), uniform in theta: X = sin^2(beta) of the weak shock
-      (near the Mach wave X varies on a scale 1/M of theta);
-    * [a, theta_max], uniform in u = sqrt(theta_max - theta): X (smooth in u up to the
+    * [0, a], a = min(theta_max/2, 3/M), uniform in theta: (p, T, M2) behind the weak shock
+      (2.19)-(2.22) of X = sin^2(beta) (near the Mach wave X varies on a scale 1/M of theta);
+    * [a, theta_max], uniform in u = sqrt(theta_max - theta): the same (smooth in u up to the
       detachment, where the weak and strong roots merge, X_max - X ~ u);
     * [theta_min, 0], uniform in theta: q = tan(mu2) / (theta - theta_min) (tan(mu2) vanishes
       like nu_max - nu = theta - theta_min; q is smooth and 1/(K^2 - 1) at theta_min).
 
-    Node values are the exact per-panel roots (:func:`_weak_from_table`, :func:`_tan_from_table`).
+    Node values are of the exact per-panel roots (:func:`_weak_from_table`,
+    :func:`_tan_from_table`), the oblique pieces' three interleaved (tab[3 i + c]).
     The expansion piece starts at e = max(theta_min, -pi/2) (no panel is inclined below -pi/2;
     gamma near 1 has theta_min below it). Returns (tab, params): params = (use, the lowest
     tabled theta max(theta_min + TABLE_EXP_BAND, -pi/2), a, nodes per unit theta on [0, a],
     sqrt(theta_max - a), nodes per unit u, e, nodes per unit theta on [e, 0]); use = 0 (the
     table is not built) outside TABLE_M_MIN..TABLE_M_MAX."""
     n = TABLE_NODES
-    tab = np.zeros(3 * n)
+    tab = np.zeros(7 * n)
     par = np.zeros(8)
     if not TABLE_M_MIN <= m <= TABLE_M_MAX:
         return tab, par
@@ -367,21 +390,24 @@ def steady_table(m, g, upstream, weak, inv_h, nu_tab, nu_inv_h):
     par[0], par[1] = 1.0, max(theta_min + TABLE_EXP_BAND, -_HALF_PI)
     par[2], par[3] = a, (n - 1) / a
     par[4], par[5], par[6], par[7] = uc, (n - 1) / uc, e, (n - 1) / (-e)
-    tab[0] = 1.0 / (m * m)  # the Mach wave
-    tab[n] = x_max  # the detachment
+    tab[0], tab[1], tab[2] = _shock_state(m, 1.0 / (m * m), g)  # the Mach wave
+    tab[3 * n], tab[3 * n + 1], tab[3 * n + 2] = _shock_state(m, x_max, g)  # the detachment
     k2 = (g + 1.0) / (g - 1.0)
     # q at e: its limit 1/(K^2 - 1) at nu_max, or the exact root above nu_max
-    tab[2 * n] = 1.0 / (k2 - 1.0) if e == theta_min else _tan_from_table(
+    tab[6 * n] = 1.0 / (k2 - 1.0) if e == theta_min else _tan_from_table(
         nu1 - e, g, nu_tab, nu_inv_h) / (e - theta_min)
     for j in range(1, n):
         f = j / (n - 1)
         th = a * f
-        tab[j] = _weak_from_table(m, math.sin(th), th, g, theta_max, x_max, weak, inv_h)
+        x = _weak_from_table(m, math.sin(th), th, g, theta_max, x_max, weak, inv_h)
+        tab[3 * j], tab[3 * j + 1], tab[3 * j + 2] = _shock_state(m, x, g)
         th = theta_max - (uc * f) ** 2
-        tab[n + j] = _weak_from_table(m, math.sin(th), th, g, theta_max, x_max, weak, inv_h)
+        x = _weak_from_table(m, math.sin(th), th, g, theta_max, x_max, weak, inv_h)
+        k = 3 * (n + j)
+        tab[k], tab[k + 1], tab[k + 2] = _shock_state(m, x, g)
         th = e * (1.0 - f)
         d = th - theta_min
-        tab[2 * n + j] = _tan_from_table(nu1 - th, g, nu_tab, nu_inv_h) / d
+        tab[6 * n + j] = _tan_from_table(nu1 - th, g, nu_tab, nu_inv_h) / d
     return tab, par
 
 
@@ -397,13 +423,12 @@ def _steady_from_table(m, th, s, g, upstream, weak, inv_h, nu_tab, nu_inv_h, ste
     if par[0] != 0.0 and par[1] <= th <= theta_max - TABLE_DET_BAND:
         if th > 0.0:
             if th < par[2]:
-                x = _quintic(steady, 0, n, th * par[3])
+                p, t, m2 = _quintic3(steady, 0, n, th * par[3])
             else:
-                x = _quintic(steady, n, n, math.sqrt(theta_max - th) * par[5])
-            p, t, m2 = _shock_state(m, x, g)
+                p, t, m2 = _quintic3(steady, 3 * n, n, math.sqrt(theta_max - th) * par[5])
             return p, t, m2, OBLIQUE
         d = th - theta_min
-        tn = _quintic(steady, 2 * n, n, (th - par[6]) * par[7]) * d
+        tn = _quintic(steady, 6 * n, n, (th - par[6]) * par[7]) * d
         m2 = math.sqrt(1.0 + tn * tn) / tn
         t21 = (1.0 + 0.5 * (g - 1.0) * m * m) / (1.0 + 0.5 * (g - 1.0) * m2 * m2)
         return t21 ** (g / (g - 1.0)), t21, m2, EXPANSION

@@ -21,7 +21,8 @@
 ``--baseline-dir OLD``: before/after of a change (issue 13), the body and fin-set FMUs of OLD
 and of DIR in one process (each FMU carries its own kernels and library), instantiated alike
 and timed in turn, several rounds, the best of each: wall and process CPU per evaluation on one
-thread and on all of numba's threads, in reference units, and the ratios new / old.
+thread and on all of numba's threads, and on one thread with the steady-state table off
+(HSV_AERO_TABLE=0: the exact per-panel state), in reference units, and the ratios new / old.
 Not a test: timings are noisy on shared machines.
 """
 from __future__ import annotations
@@ -75,6 +76,10 @@ def evaluation(inst: Instance):
 
 MODES = {"numpy": {"HSV_NUMBA": "0"}, "1 thread": {"HSV_NUMBA_THREADS": "1"},
          "all threads": {}}  # the environment of each mode (read at every evaluation)
+#: before/after only: the compiled kernels' exact steady state (their per-freestream table off;
+#: an FMU older than the table ignores the variable)
+EXACT = {"1 th. exact": {"HSV_NUMBA_THREADS": "1", "HSV_AERO_TABLE": "0"}}
+ENV = ("HSV_NUMBA", "HSV_NUMBA_THREADS", "HSV_AERO_TABLE")  # what the modes set
 
 
 def _timed(cycle) -> tuple[float, float]:
@@ -110,7 +115,7 @@ def numpy_vs_compiled(fmus: dict[str, Path], rounds: int = 3):
         for inst in group:
             inst.set(FLIGHT)
     cycles = {label: [evaluation(i) for i in group] for label, group in insts.items()}
-    saved = {k: os.environ.get(k) for k in ("HSV_NUMBA", "HSV_NUMBA_THREADS")}
+    saved = {k: os.environ.get(k) for k in ENV}
     times = {label: {m: (float("inf"),) * 2 for m in MODES} for label in cycles}
     for _ in range(rounds):
         for label, group in cycles.items():
@@ -160,8 +165,8 @@ def before_after(old: Path, new: Path, rounds: int = 5):
     ref = machine_reference()
     insts = {"old": _set_instances(old), "new": _set_instances(new)}
     cycles = {v: {k: evaluation(i) for k, i in d.items()} for v, d in insts.items()}
-    modes = {m: MODES[m] for m in ("1 thread", "all threads")}
-    saved = {k: os.environ.get(k) for k in ("HSV_NUMBA", "HSV_NUMBA_THREADS")}
+    modes = {**{m: MODES[m] for m in ("1 thread", "all threads")}, **EXACT}
+    saved = {k: os.environ.get(k) for k in ENV}
     best = {}
     for _ in range(rounds):
         for label in ("body", "fin set"):

@@ -154,7 +154,7 @@ def test_table_within_its_bound_on_every_dataset(built, name):
     """The steady-state table (the compiled default) against the exact compiled state on every
     dataset, deformed, shock-expansion, Mach 3-10, cruise to steep angles (all four regimes).
     At rest: regimes the same, p/p_inf, T/T_inf, M2 within TABLE_BOUND = 1e-10 relative
-    (measured at most 7.8e-12, IC3X body). Moving (the piston correction (2.40)-(2.42) on the steady
+    (measured at most 8.1e-12). Moving (the piston correction (2.40)-(2.42) on the steady
     state): T, M2 the same way; p = p_s (1 + P(x2)), x2 = w/sqrt(T), differs by dp_s (1 + P)
     + p_s P'(x2) x2 dT/(2T), so within 2 TABLE_BOUND of max(p, p_s) (where 1 + P nearly
     vanishes, on the lee, p's relative error is amplified: 1.6e-10 measured at p = 1e-13 on

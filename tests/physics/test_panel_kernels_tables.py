@@ -171,7 +171,7 @@ def _all_inclinations(m, g):
 def test_steady_table_within_its_bound_over_every_regime(kernels, g):
     """p/p_inf, T/T_inf, M2 from the table within TABLE_BOUND = 1e-10 relative of the exact
     per-panel state, the regime the same, at M 2-12 (the table's range) over every
-    inclination, boundaries included (measured at most 6.1e-11, at gamma 1.1 and M 12; at
+    inclination, boundaries included (measured at most 6.4e-11, at gamma 1.1 and M 12; at
     gamma 1.4 8e-12: what is left there is the exact roots' own conditioning next to the
     exact bands)."""
     bound = kernels.TABLE_BOUND
