@@ -217,7 +217,10 @@ class Recurrence:
     fitted to its last ``history`` converged values (``Predictor.RECURRENCE``: 6 and 24). More
     lags follow more modes of a ringing structure in one signal; a longer history takes longer
     to forget a step (until it has, the fit falls back to the straight line where that fits
-    better). TOML: ``predictor = { method = "recurrence", order = 12, history = 60 }``."""
+    better). ``refit``: the fit made every ``refit``-th window only, the windows between
+    extrapolated with its coefficients (cheaper; the guesses differ by what older
+    coefficients miss). TOML: ``predictor = { method = "recurrence", order = 12, history = 60,
+    refit = 2 }``."""
 
     order: int = 6
     history: int = 24
