@@ -214,11 +214,11 @@ def test_shipped_scenarios_plans():
         Group("root", ["body", "aero"], order=GaussSeidel(auto=True)))
     structures = ["struct", "struct_fin1", "struct_fin2", "struct_fin3", "struct_fin4"]
     # issue 13: recurrences of 12 lags over 48 windows and 24 over 72, both groups on their
-    # torn signals, the body after the interface loop
-    recurrence = Recurrence(order=12, history=48)
+    # torn signals, the body after the interface loop, each fitted every second window
+    recurrence = Recurrence(order=12, history=48, refit=2)
     interface = Group("interface", structures, coupling=Implicit(
         convergence=[Convergence("*", atol=1e-5, rtol=1e-4)], acceleration=IQNILS(reuse=4),
-        max_iterations=30, inputs=InputTiming.END, predictor=Recurrence(order=24, history=72),
+        max_iterations=30, inputs=InputTiming.END, predictor=Recurrence(order=24, history=72, refit=2),
         iterate_on=IterateOn.TORN))
     assert plan_of("ic3x_aeroelastic_doublet.toml") == Plan(Group(
         "aeroelastic", ["aero", "aero_fins", interface, "body"],
