@@ -412,26 +412,41 @@ def steady_table(m, g, upstream, weak, inv_h, nu_tab, nu_inv_h):
 
 
 @numba.njit(**_JIT)
-def _steady_from_table(m, th, s, g, upstream, weak, inv_h, nu_tab, nu_inv_h, steady, par):
-    """:func:`_steady_panel` from :func:`steady_table` (``steady``, ``par``) where it holds:
-    the same regime (its exact tests), the oblique and expansion states interpolated (quintic)
-    in their piece, the rest exact (detached: closed form; separated; panels within
-    TABLE_EXP_BAND of theta_min or TABLE_DET_BAND of theta_max; no table at this Mach). Relative error on p, T, M2
-    below TABLE_BOUND (tests/physics/test_panel_kernels_tables.py)."""
+def _in_table(th, upstream, par):
+    """Whether :func:`steady_table` (``par``) gives the state at inclination ``th``: built, and
+    theta_min + TABLE_EXP_BAND (or -pi/2) <= th <= theta_max - TABLE_DET_BAND."""
+    return par[0] != 0.0 and par[1] <= th <= upstream[0] - TABLE_DET_BAND
+
+
+@numba.njit(**_JIT)
+def _table_state(m, th, g, upstream, steady, par):
+    """(p2/p_inf, T2/T_inf, M2, regime) from :func:`steady_table` where :func:`_in_table`: the
+    regime by the exact tests, the oblique state interpolated (quintic) in its piece, the
+    expansion's tan(mu2) so, then M2 and (2.32)-(2.34) exactly."""
     theta_max, theta_min = upstream[0], upstream[4]
     n = TABLE_NODES
-    if par[0] != 0.0 and par[1] <= th <= theta_max - TABLE_DET_BAND:
-        if th > 0.0:
-            if th < par[2]:
-                p, t, m2 = _quintic3(steady, 0, n, th * par[3])
-            else:
-                p, t, m2 = _quintic3(steady, 3 * n, n, math.sqrt(theta_max - th) * par[5])
-            return p, t, m2, OBLIQUE
-        d = th - theta_min
-        tn = _quintic(steady, 6 * n, n, (th - par[6]) * par[7]) * d
-        m2 = math.sqrt(1.0 + tn * tn) / tn
-        t21 = (1.0 + 0.5 * (g - 1.0) * m * m) / (1.0 + 0.5 * (g - 1.0) * m2 * m2)
-        return t21 ** (g / (g - 1.0)), t21, m2, EXPANSION
+    if th > 0.0:
+        if th < par[2]:
+            p, t, m2 = _quintic3(steady, 0, n, th * par[3])
+        else:
+            p, t, m2 = _quintic3(steady, 3 * n, n, math.sqrt(theta_max - th) * par[5])
+        return p, t, m2, OBLIQUE
+    d = th - theta_min
+    tn = _quintic(steady, 6 * n, n, (th - par[6]) * par[7]) * d
+    m2 = math.sqrt(1.0 + tn * tn) / tn
+    t21 = (1.0 + 0.5 * (g - 1.0) * m * m) / (1.0 + 0.5 * (g - 1.0) * m2 * m2)
+    return t21 ** (g / (g - 1.0)), t21, m2, EXPANSION
+
+
+@numba.njit(**_JIT)
+def _steady_from_table(m, th, s, g, upstream, weak, inv_h, nu_tab, nu_inv_h, steady, par):
+    """:func:`_steady_panel` from :func:`steady_table` (``steady``, ``par``) where it holds
+    (:func:`_table_state`), the rest exact (detached: closed form; separated; panels within
+    TABLE_EXP_BAND of theta_min or TABLE_DET_BAND of theta_max; no table at this Mach):
+    what :func:`_panel_load` does. Relative error on p, T, M2 below TABLE_BOUND
+    (tests/physics/test_panel_kernels_tables.py)."""
+    if _in_table(th, upstream, par):
+        return _table_state(m, th, g, upstream, steady, par)
     return _steady_panel(m, th, s, g, upstream[0], upstream[1], upstream[2], upstream[3],
                          upstream[4], weak, inv_h, nu_tab, nu_inv_h)
 
@@ -460,8 +475,11 @@ def _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream, wea
     th = math.asin(s)
     w = ((vel[i0, 0] + vel[i1, 0] + vel[i2, 0]) * n0 + (vel[i0, 1] + vel[i1, 1] + vel[i2, 1])
          * n1 + (vel[i0, 2] + vel[i1, 2] + vel[i2, 2]) * n2) * third * inv_a
-    p, t, m2, reg = _steady_from_table(m, th, s, g, upstream, weak, inv_h, nu_tab, nu_inv_h,
-                                       steady, par)
+    if _in_table(th, upstream, par):  # :func:`_steady_from_table`, the exact call as it was
+        p, t, m2, reg = _table_state(m, th, g, upstream, steady, par)
+    else:
+        p, t, m2, reg = _steady_panel(m, th, s, g, upstream[0], upstream[1], upstream[2],
+                                      upstream[3], upstream[4], weak, inv_h, nu_tab, nu_inv_h)
     if method == SHOCK_EXPANSION:  # (2.40)-(2.42) on the local state
         if reg != SEPARATED:
             x2 = w / math.sqrt(t) if t > 0.0 else 0.0
