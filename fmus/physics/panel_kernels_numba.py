@@ -393,7 +393,7 @@ def steady_table(m, g, upstream, weak, inv_h, nu_tab, nu_inv_h):
     tab[0], tab[1], tab[2] = _shock_state(m, 1.0 / (m * m), g)  # the Mach wave
     tab[3 * n], tab[3 * n + 1], tab[3 * n + 2] = _shock_state(m, x_max, g)  # the detachment
     k2 = (g + 1.0) / (g - 1.0)
-    # q at e: its limit 1/(K^2 - 1) at nu_max, or the exact root above nu_max
+    # q at e: its limit 1/(K^2 - 1) at nu_max, or the exact root where theta_min < -pi/2
     tab[6 * n] = 1.0 / (k2 - 1.0) if e == theta_min else _tan_from_table(
         nu1 - e, g, nu_tab, nu_inv_h) / (e - theta_min)
     for j in range(1, n):
