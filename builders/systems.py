@@ -154,19 +154,25 @@ AEROELASTIC_FMUS = ("SixDofBody", "AeroIc3xBody", "AeroIc3xFin", "StructIc3xBody
 
 
 def ic3x_aeroelastic_finset(models_xml: Path) -> ssp.System:
-    """:func:`ic3x_aeroelastic` with the four fins' aero in one FMU, ``aero_fins``
-    (AeroIc3xFinSet: the four fins stacked and evaluated together; fin k's variables are
-    ``eta{k}``, ``Q{k}``, ``delta[k]``, ...): the same physics in one instance instead of four."""
+    """:func:`ic3x_aeroelastic` for speed (issue 13), the system of the README's aeroelastic
+    doublet: the four fins' aero in one FMU, ``aero_fins`` (AeroIc3xFinSet: the four fins
+    stacked and evaluated together; fin k's variables are ``eta{k}``, ``Q{k}``, ``delta[k]``,
+    ...), the same physics in one instance instead of four; and the body aero on its coarse mesh
+    level (AeroIc3xBodyCoarse, 3,696 panels, 0.3x the time of the 14,240 of AeroIc3xBody; its
+    force and moment error against the refined limit in its dataset: F_x 1.7 %, F_z 0.49 %,
+    M_y 1.2 %, the fine level's 0.62, 0.17, 0.41 %)."""
     mds = load_model_descriptions(models_xml, tuple(
-        "AeroIc3xFinSet" if n == "AeroIc3xFin" else n for n in AEROELASTIC_FMUS))
+        {"AeroIc3xFin": "AeroIc3xFinSet", "AeroIc3xBody": "AeroIc3xBodyCoarse"}.get(n, n)
+        for n in AEROELASTIC_FMUS))
     b = SystemBuilder("ic3x_aeroelastic_finset", "IC3X partitioned as ic3x_aeroelastic, the "
-                                                 "four fins' aero in one fin-set FMU")
-    _add_aeroelastic(b, mds, fin_set=True)
+                                                 "four fins' aero in one fin-set FMU, the body "
+                                                 "aero on its coarse mesh level")
+    _add_aeroelastic(b, mds, fin_set=True, body_aero="AeroIc3xBodyCoarse")
     return b.system(0.0, 2.0, 0.001)
 
 
 #: the FMUs of :func:`ic3x_aeroelastic_finset_shaft`: the fins on their root shafts
-SHAFT_FMUS = ("SixDofBody", "AeroIc3xBody", "AeroIc3xFinSetShaft", "StructIc3xBody",
+SHAFT_FMUS = ("SixDofBody", "AeroIc3xBodyCoarse", "AeroIc3xFinSetShaft", "StructIc3xBody",
               "StructIc3xFinShaft")
 
 
@@ -185,7 +191,7 @@ def ic3x_aeroelastic_finset_shaft(models_xml: Path) -> ssp.System:
     b = SystemBuilder("ic3x_aeroelastic_finset_shaft",
                       "IC3X partitioned as ic3x_aeroelastic_finset, the fins on their root "
                       "shafts")
-    _add_aeroelastic(b, mds, fin_set=True)
+    _add_aeroelastic(b, mds, fin_set=True, body_aero="AeroIc3xBodyCoarse")
     return b.system(0.0, 2.0, 0.001)
 
 

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xFinSet" guid="{7f9da430-ed23-10cd-2d86-fbcfa5c9023e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+1464ea180f38" description="Aerodynamic loads of the one IC3X all-movable fin (fin 1; the others by mount_roll), 4 copies in one instance, each rolled by its own mount_roll[c]: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xFinSet" guid="{80db41e8-7cc6-91f8-078b-601347bf37b5}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+f0f077f65461" description="Aerodynamic loads of the one IC3X all-movable fin (fin 1; the others by mount_roll), 4 copies in one instance, each rolled by its own mount_roll[c]: modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroIc3xFinSet" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+1464ea180f38" codeHash="1464ea180f38985babe3248d28b2b56846a73348c2ab2669d293f0cce4e7f71f" bundle="hsvlib_1464ea180f38" pythonfmu="0.7.0" dataRecipe="aa257d71f3a8dcca6b169ca9ec1edce551ebafb8198b4c620e0872e99cb5c323"/>
+      <Build id="0.1.0+f0f077f65461" codeHash="f0f077f65461c0a4369ffa93991f6d26352f748be5106dcdf219161822149061" bundle="hsvlib_f0f077f65461" pythonfmu="0.7.0" dataRecipe="aa257d71f3a8dcca6b169ca9ec1edce551ebafb8198b4c620e0872e99cb5c323"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

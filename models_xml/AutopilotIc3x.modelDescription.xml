@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AutopilotIc3x" guid="{022af317-2cab-3193-8f05-d282674acf91}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+d209fc1b2019" description="IC3X pitch autopilot tracking a commanded angle of attack: PI on the alpha error with pitch-rate damping and trim feed-forward, gains scheduled on dynamic pressure and airspeed (the design poles placed on the cruise short-period model, Mach 6 at 22.9 km, scaled to them) or fixed, conditional-integration anti-windup, deflection- and rate-limited first-order actuator, x-configuration fin mixing (d, d, -d, -d).">
+<fmiModelDescription fmiVersion="2.0" modelName="AutopilotIc3x" guid="{4b5db5ac-fcea-d05c-619c-39ff118efb81}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+c592fbab9156" description="IC3X pitch autopilot tracking a commanded angle of attack: PI on the alpha error with pitch-rate damping and trim feed-forward, gains scheduled on dynamic pressure and airspeed (the design poles placed on the cruise short-period model, Mach 6 at 22.9 km, scaled to them) or fixed, conditional-integration anti-windup, deflection- and rate-limited first-order actuator, x-configuration fin mixing (d, d, -d, -d).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AutopilotIc3x" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -34,7 +34,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.002"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+d209fc1b2019" codeHash="d209fc1b2019fd8bab224fa1fcbc25f68bfbac0e570e4dba750263022b329a06" bundle="hsvlib_d209fc1b2019" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+c592fbab9156" codeHash="c592fbab9156ba38078ad3b24d39c2b45eeac0caf5704d876fd9b8b7466784b7" bundle="hsvlib_c592fbab9156" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserBody" guid="{75b57874-4c37-d925-a0e9-d84461c40f1b}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+51f8913afd03" description="Aerodynamic heating at the heating stations of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface) in its three elastic modes: Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
+<fmiModelDescription fmiVersion="2.0" modelName="HeatCruiserBody" guid="{8a130a53-2b35-6fc4-aa84-29b73a86d6cc}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+badeeb48f3de" description="Aerodynamic heating at the heating stations of the AFRL cruiser fuselage (forebody, aftbody, engine outer surface) in its three elastic modes: Eckert reference temperature (laminar/turbulent), Fay-Riddell stagnation point and swept leading edges, wall radiation (Klock 2017, section 2.5); station edge conditions and wall temperatures in, heat fluxes out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="HeatCruiserBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+51f8913afd03" codeHash="51f8913afd03275771f461671a3868fcb8b23c1517475a6aaa64c204479cca55" bundle="hsvlib_51f8913afd03" pythonfmu="0.7.0" dataRecipe="46d81d8ed68bdeeff08a7d8eade605a8ff6136cf4e4970997e7d181d1a484c33"/>
+      <Build id="0.1.0+badeeb48f3de" codeHash="badeeb48f3dee4d6b5b89db9253db1b15321b422a93d72f1d683fd12b993f643" bundle="hsvlib_badeeb48f3de" pythonfmu="0.7.0" dataRecipe="46d81d8ed68bdeeff08a7d8eade605a8ff6136cf4e4970997e7d181d1a484c33"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="InletDrag" guid="{f38bbc72-c7f6-547e-c8d4-f11914eb221a}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+8f5f85e0fdf2" description="Extra drag of a factor on the aerodynamic drag (the seed's 1.5 for the IC3X's undescribed scramjet inlet, 6.2.3): the aero FMU's force and the body's alpha, beta in, (factor - 1) D against the velocity out as a body-axes force for a 6-DOF load port.">
+<fmiModelDescription fmiVersion="2.0" modelName="InletDrag" guid="{61db1083-71d4-9d60-0255-18028e10aa25}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+850928577deb" description="Extra drag of a factor on the aerodynamic drag (the seed's 1.5 for the IC3X's undescribed scramjet inlet, 6.2.3): the aero FMU's force and the body's alpha, beta in, (factor - 1) D against the velocity out as a body-axes force for a 6-DOF load port.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="InletDrag" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -21,7 +21,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+8f5f85e0fdf2" codeHash="8f5f85e0fdf26c908a9fbeae99875b4b8a3bdf2aae0dce34b81baa37c3a1f446" bundle="hsvlib_8f5f85e0fdf2" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+850928577deb" codeHash="850928577debbdc0eb62e253ec354e5eb7a4406f65fe341f6a667745775c2ba7" bundle="hsvlib_850928577deb" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="PropCruiser" guid="{562c416a-801a-11b7-2798-90f863f1085c}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+ee82ddf5c3a8" description="Thrust of the AFRL ISR cruiser scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); the exhaust's pressure on the aftbody expansion ramp (seed 5.1) in the force and moment, its lift as ramp_lift; the air its inlet's capture face passes (station 1 by continuity) and the cowl shock's turn of it as a load (seed 5.1.3), turn_force; started and choked flags.">
+<fmiModelDescription fmiVersion="2.0" modelName="PropCruiser" guid="{e91d84b1-3901-d4de-a3be-dbcfa61ba23b}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+30b4c673be14" description="Thrust of the AFRL ISR cruiser scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); the exhaust's pressure on the aftbody expansion ramp (seed 5.1) in the force and moment, its lift as ramp_lift; the air its inlet's capture face passes (station 1 by continuity) and the cowl shock's turn of it as a load (seed 5.1.3), turn_force; started and choked flags.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="PropCruiser" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -47,7 +47,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+ee82ddf5c3a8" codeHash="ee82ddf5c3a8dea8fc201064695eab559fc7d360affaacdf079cc5ad3ac384bf" bundle="hsvlib_ee82ddf5c3a8" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+30b4c673be14" codeHash="30b4c673be14725a87759dd54f8fdc609bdc86a40fb4f57a0ab5ca512d4bc8f7" bundle="hsvlib_30b4c673be14" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="PropIc3x" guid="{95e4c76c-3449-c7d5-69d2-1c4c9692348c}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+ee82ddf5c3a8" description="Thrust of the IC3X scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
+<fmiModelDescription fmiVersion="2.0" modelName="PropIc3x" guid="{96c730cc-1fa3-4688-c3e5-0e1a5e1ae104}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+30b4c673be14" description="Thrust of the IC3X scramjet (builders/propulsion_datasets.py): 1-D scramjet, forebody and cowl shocks, isentropic diffuser and nozzle, Rayleigh heat addition with thermal choking, thrust and its moment about the centre of gravity (Klock 2017, section 2.9.1); started and choked flags.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="PropIc3x" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -47,7 +47,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+ee82ddf5c3a8" codeHash="ee82ddf5c3a8dea8fc201064695eab559fc7d360affaacdf079cc5ad3ac384bf" bundle="hsvlib_ee82ddf5c3a8" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+30b4c673be14" codeHash="30b4c673be14725a87759dd54f8fdc609bdc86a40fb4f57a0ab5ca512d4bc8f7" bundle="hsvlib_30b4c673be14" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

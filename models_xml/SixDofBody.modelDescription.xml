@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="SixDofBody" guid="{f06de463-a464-7813-3e0c-3ad607991dd8}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+ff116f1faafe" description="Main-body rigid-body flight mechanics: quaternion attitude, flat, round or WGS-84 rotating Earth with J2 gravity, 1976 U.S. Standard Atmosphere, Dormand-Prince 5(4) integration inside doStep (Klock 2017, section 4.3.1).">
+<fmiModelDescription fmiVersion="2.0" modelName="SixDofBody" guid="{40e0b60b-cc91-e87b-22b5-a84be6fa4907}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+3356f3b878f5" description="Main-body rigid-body flight mechanics: quaternion attitude, flat, round or WGS-84 rotating Earth with J2 gravity, 1976 U.S. Standard Atmosphere, Dormand-Prince 5(4) integration inside doStep (Klock 2017, section 4.3.1).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="SixDofBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -65,7 +65,7 @@
   <DefaultExperiment startTime="0.0" stopTime="30.0" stepSize="0.01"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+ff116f1faafe" codeHash="ff116f1faafec93b0a5d38e88f26333a3c4ab86442118b1e1bb987bc3ebda942" bundle="hsvlib_ff116f1faafe" pythonfmu="0.7.0"/>
+      <Build id="0.1.0+3356f3b878f5" codeHash="3356f3b878f54e16d2f501c95a7edf8f8f05d234cba12a373d7011619d4b42dd" bundle="hsvlib_3356f3b878f5" pythonfmu="0.7.0"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

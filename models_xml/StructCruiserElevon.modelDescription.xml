@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevon" guid="{a2a75257-2bee-6a41-bc30-c7092722247a}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="AFRL cruiser left elevon structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.1.2): three-level integration of its fixed-interface modes and static inertia shapes under aerodynamic generalised forces and enforced root motion; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevon" guid="{6c686f41-b1b0-6c37-a9b0-75b5ee9f857f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+30291731b5a7" description="AFRL cruiser left elevon structure, displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.1.2): three-level integration of its fixed-interface modes and static inertia shapes under aerodynamic generalised forces and enforced root motion; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructCruiserElevon" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -39,7 +39,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" inputTiming="end" dataRecipe="e6ed6c3102559264d774c0d42d2fdcd02a0d754028d8ab5cfe652343db7199b1"/>
+      <Build id="0.1.0+30291731b5a7" codeHash="30291731b5a7504b76ae5810ed4e856e7d91006a20222b5331a006f935c9d014" bundle="hsvlib_30291731b5a7" pythonfmu="0.7.0" inputTiming="end" dataRecipe="e6ed6c3102559264d774c0d42d2fdcd02a0d754028d8ab5cfe652343db7199b1"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

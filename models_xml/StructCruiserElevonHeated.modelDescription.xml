@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevonHeated" guid="{a6c8a41d-68aa-54d5-9996-a880d842754d}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="The AFRL cruiser's control surface alone, clamped on its pivot, in its 15 fixed-interface modes (free-body form, undamped) with its thermoelastic stiffness on the ThermalCruiserElevon coordinates c (Klock 2017, sections 2.8, 6.1.3; builders/heated_elevon.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserElevonHeated" guid="{a8045f6c-e86a-a797-ab0f-6c2e50c2f93e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+30291731b5a7" description="The AFRL cruiser's control surface alone, clamped on its pivot, in its 15 fixed-interface modes (free-body form, undamped) with its thermoelastic stiffness on the ThermalCruiserElevon coordinates c (Klock 2017, sections 2.8, 6.1.3; builders/heated_elevon.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructCruiserElevonHeated" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -21,7 +21,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" dataRecipe="a3e0765eeb0cca7045ccaae78a834cba985d61229f017ed3d68603ef2fd44cb1"/>
+      <Build id="0.1.0+30291731b5a7" codeHash="30291731b5a7504b76ae5810ed4e856e7d91006a20222b5331a006f935c9d014" bundle="hsvlib_30291731b5a7" pythonfmu="0.7.0" dataRecipe="a3e0765eeb0cca7045ccaae78a834cba985d61229f017ed3d68603ef2fd44cb1"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserFuselage" guid="{5afff980-6ccd-aadc-484e-0e57411abd0e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="AFRL cruiser fuselage structure, free main body in the three elastic modes of the Table 5.1 beam pair (Klock 2017, sections 2.7.1, 5.1.1: longitudinal bending, torsion, lateral bending): generalised aerodynamic forces and the four surfaces' interface loads in, modal amplitudes and the elastic motion of the surfaces' hinge points out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructCruiserFuselage" guid="{443f6ce9-d521-5454-e1ea-3b7caafac35f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+30291731b5a7" description="AFRL cruiser fuselage structure, free main body in the three elastic modes of the Table 5.1 beam pair (Klock 2017, sections 2.7.1, 5.1.1: longitudinal bending, torsion, lateral bending): generalised aerodynamic forces and the four surfaces' interface loads in, modal amplitudes and the elastic motion of the surfaces' hinge points out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructCruiserFuselage" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -39,7 +39,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" inputTiming="end" dataRecipe="d95389ed49d5acb455fad36ea78915bcf8d6904ff19bafb4100ad54420860a7c"/>
+      <Build id="0.1.0+30291731b5a7" codeHash="30291731b5a7504b76ae5810ed4e856e7d91006a20222b5331a006f935c9d014" bundle="hsvlib_30291731b5a7" pythonfmu="0.7.0" inputTiming="end" dataRecipe="d95389ed49d5acb455fad36ea78915bcf8d6904ff19bafb4100ad54420860a7c"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPlateAR2" guid="{33876277-6e48-a76c-d18e-dca309df8be0}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="The simply supported a/b = 2 flutter plate's in-vacuo modes of its first spanwise family (free-body form, no damping).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPlateAR2" guid="{7401a61e-7bc3-bb60-46e7-f2e8d82bdf9b}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+30291731b5a7" description="The simply supported a/b = 2 flutter plate's in-vacuo modes of its first spanwise family (free-body form, no damping).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructFlutterPlateAR2" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -17,7 +17,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" dataRecipe="a6637bcdfa384996da1dd76726f58ec37a9ccc903daad3f6c1e14440996fa26d"/>
+      <Build id="0.1.0+30291731b5a7" codeHash="30291731b5a7504b76ae5810ed4e856e7d91006a20222b5331a006f935c9d014" bundle="hsvlib_30291731b5a7" pythonfmu="0.7.0" dataRecipe="a6637bcdfa384996da1dd76726f58ec37a9ccc903daad3f6c1e14440996fa26d"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

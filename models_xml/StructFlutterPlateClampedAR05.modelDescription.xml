@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPlateClampedAR05" guid="{7fc26611-cc11-117d-5786-f98c402451db}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="The clamped a/b = 0.5 flutter plate's in-vacuo modes of its first spanwise family (free-body form, no damping).">
+<fmiModelDescription fmiVersion="2.0" modelName="StructFlutterPlateClampedAR05" guid="{bbf69dbc-6ecd-b2d2-6a2d-2516517f39a2}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+30291731b5a7" description="The clamped a/b = 0.5 flutter plate's in-vacuo modes of its first spanwise family (free-body form, no damping).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructFlutterPlateClampedAR05" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -17,7 +17,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" dataRecipe="a5208209fda1e4ff1afa3489957936f50de6d5db11ad0e3630cd3a1a01c8b7de"/>
+      <Build id="0.1.0+30291731b5a7" codeHash="30291731b5a7504b76ae5810ed4e856e7d91006a20222b5331a006f935c9d014" bundle="hsvlib_30291731b5a7" pythonfmu="0.7.0" dataRecipe="a5208209fda1e4ff1afa3489957936f50de6d5db11ad0e3630cd3a1a01c8b7de"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFinShaft" guid="{18f87cf0-d7c1-74e1-b9a8-c0169aad351e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+a8a90e1bfead" description="IC3X fin on its carbon-carbon root shaft (a cubic beam, 17.8 cm, 2.0 cm diameter), displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.2.1): three-level integration of its fixed-interface modes below 200 Hz under aerodynamic generalised forces and enforced motion of the shaft's inboard end; interface loads out.">
+<fmiModelDescription fmiVersion="2.0" modelName="StructIc3xFinShaft" guid="{f144202a-d684-a388-375e-258375ab274f}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+30291731b5a7" description="IC3X fin on its carbon-carbon root shaft (a cubic beam, 17.8 cm, 2.0 cm diameter), displacement-driven sub-body (Klock 2017, sections 2.7.2-2.7.5, 5.2.1): three-level integration of its fixed-interface modes below 200 Hz under aerodynamic generalised forces and enforced motion of the shaft's inboard end; interface loads out.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="StructIc3xFinShaft" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -43,7 +43,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+a8a90e1bfead" codeHash="a8a90e1bfead87b510d4b5f3c04e8ca92d92d0ef42bf9394eb86ef1d25ebfffc" bundle="hsvlib_a8a90e1bfead" pythonfmu="0.7.0" inputTiming="end" dataRecipe="a6241901fcf06a3579fb20abfd09ba811793a77a6738cc68de11a8d2331cf684"/>
+      <Build id="0.1.0+30291731b5a7" codeHash="30291731b5a7504b76ae5810ed4e856e7d91006a20222b5331a006f935c9d014" bundle="hsvlib_30291731b5a7" pythonfmu="0.7.0" inputTiming="end" dataRecipe="a6241901fcf06a3579fb20abfd09ba811793a77a6738cc68de11a8d2331cf684"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalCruiserElevon" guid="{432a5a82-2e1d-5a6b-7ff5-67827127ff5a}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+388d4f3bf6df" description="POD thermal ROM of the AFRL cruiser's control surface (Rene 41 heat shield, Min-K insulation, Ti-834 skins and web core; Klock 2017, sections 5.1.2, 6.1.3) trained at 10 km on steady flights at Mach 3 to 10 from the uniform 293.15 K (its coordinates about it), SVD-regression property ROM; the 33 HeatCruiserElevon wall-patch fluxes (its 21 stations, each leading edge split by the layers its end face crosses) in, wall, probe and extreme temperatures out (builders/thermal_vehicle/elevon.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalCruiserElevon" guid="{2e3033ce-1dc5-f046-3b4d-b1925f2fd511}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+62655670629c" description="POD thermal ROM of the AFRL cruiser's control surface (Rene 41 heat shield, Min-K insulation, Ti-834 skins and web core; Klock 2017, sections 5.1.2, 6.1.3) trained at 10 km on steady flights at Mach 3 to 10 from the uniform 293.15 K (its coordinates about it), SVD-regression property ROM; the 33 HeatCruiserElevon wall-patch fluxes (its 21 stations, each leading edge split by the layers its end face crosses) in, wall, probe and extreme temperatures out (builders/thermal_vehicle/elevon.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalCruiserElevon" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="150.0" stepSize="0.1"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+388d4f3bf6df" codeHash="388d4f3bf6df0d21c6ea1d992e4755587617a345ee6c84afc840846cf84c1d8c" bundle="hsvlib_388d4f3bf6df" pythonfmu="0.7.0" dataRecipe="9481366b707006975914cf4c8d26a2c119bb6e05c0b65e971b0719b72d5e867f"/>
+      <Build id="0.1.0+62655670629c" codeHash="62655670629cd047f491b98a08e2595dec7c45e979b25fa18e9fa6f8a577765e" bundle="hsvlib_62655670629c" pythonfmu="0.7.0" dataRecipe="9481366b707006975914cf4c8d26a2c119bb6e05c0b65e971b0719b72d5e867f"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

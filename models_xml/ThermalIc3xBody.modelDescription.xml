@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xBody" guid="{553c4f18-3d50-0d74-27be-c591d976d505}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+388d4f3bf6df" description="POD thermal ROM of the IC3X body (tungsten ballast, silica TPS, Ti-6Al-4V skin, steel casing; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K, SVD-regression property ROM; the 153 HeatIc3xBody station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/body.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xBody" guid="{84b92b13-cb83-3c7f-9866-ba7b360954e7}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+62655670629c" description="POD thermal ROM of the IC3X body (tungsten ballast, silica TPS, Ti-6Al-4V skin, steel casing; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K, SVD-regression property ROM; the 153 HeatIc3xBody station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/body.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalIc3xBody" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.1"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+388d4f3bf6df" codeHash="388d4f3bf6df0d21c6ea1d992e4755587617a345ee6c84afc840846cf84c1d8c" bundle="hsvlib_388d4f3bf6df" pythonfmu="0.7.0" dataRecipe="4a344617768be607a266b3cccb6afe45e79e920b7bd0ef60e0b8180689645982"/>
+      <Build id="0.1.0+62655670629c" codeHash="62655670629cd047f491b98a08e2595dec7c45e979b25fa18e9fa6f8a577765e" bundle="hsvlib_62655670629c" pythonfmu="0.7.0" dataRecipe="4a344617768be607a266b3cccb6afe45e79e920b7bd0ef60e0b8180689645982"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

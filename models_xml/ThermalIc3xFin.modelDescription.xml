@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xFin" guid="{4a966542-5666-b281-db2e-8c65f831b82c}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+388d4f3bf6df" description="POD thermal ROM (5 modes) of IC3X fin 1 (carbon-carbon with a 1 mm silica TPS; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K (StructIc3xFin's c), SVD-regression property ROM; the 36 HeatIc3xFin station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/fin.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalIc3xFin" guid="{64fbf01b-7b41-1941-fc95-f10b4cf5b98d}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+62655670629c" description="POD thermal ROM (5 modes) of IC3X fin 1 (carbon-carbon with a 1 mm silica TPS; Klock 2017, sections 5.2.1, 6.2.4-6.2.5) trained on the terminal phase after the 520 s cruise, coordinates about 293.15 K (StructIc3xFin's c), SVD-regression property ROM; the 36 HeatIc3xFin station fluxes in, wall, probe and extreme temperatures out (builders/thermal_vehicle/fin.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalIc3xFin" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.1"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+388d4f3bf6df" codeHash="388d4f3bf6df0d21c6ea1d992e4755587617a345ee6c84afc840846cf84c1d8c" bundle="hsvlib_388d4f3bf6df" pythonfmu="0.7.0" dataRecipe="7843035a0756d75d41c3b920815033f6db07d99cf0a725d552f325bf3dd81d94"/>
+      <Build id="0.1.0+62655670629c" codeHash="62655670629cd047f491b98a08e2595dec7c45e979b25fa18e9fa6f8a577765e" bundle="hsvlib_62655670629c" pythonfmu="0.7.0" dataRecipe="7843035a0756d75d41c3b920815033f6db07d99cf0a725d552f325bf3dd81d94"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

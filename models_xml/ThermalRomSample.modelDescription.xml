@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{daefb68d-eef6-d951-9a5d-5b5c58f39a34}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+388d4f3bf6df" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="ThermalRomSample" guid="{3ca9291e-6d6f-fd57-f5bb-4aa881310c9c}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+62655670629c" description="POD thermal ROM (5 modes) of a layered-slab stand-in for the seed's sample substructure (tungsten ballast, silica TPS, Ti-6Al-4V skin; Klock 2017, sections 2.6, 3.2, 5.2.3, 6.3.6) with an SVD-regression property ROM; station heat fluxes in, wall, probe and extreme temperatures out (builders/thermal_rom/sample_case.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="ThermalRomSample" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -24,7 +24,7 @@
   <DefaultExperiment startTime="0.0" stopTime="37.5" stepSize="0.125"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+388d4f3bf6df" codeHash="388d4f3bf6df0d21c6ea1d992e4755587617a345ee6c84afc840846cf84c1d8c" bundle="hsvlib_388d4f3bf6df" pythonfmu="0.7.0" dataRecipe="b0daef27da7f142d653509a6e0eea3c499a03de72af5bcf0e72f5e5f64469cd2"/>
+      <Build id="0.1.0+62655670629c" codeHash="62655670629cd047f491b98a08e2595dec7c45e979b25fa18e9fa6f8a577765e" bundle="hsvlib_62655670629c" pythonfmu="0.7.0" dataRecipe="b0daef27da7f142d653509a6e0eea3c499a03de72af5bcf0e72f5e5f64469cd2"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

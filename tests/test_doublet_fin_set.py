@@ -50,7 +50,8 @@ def _run(built, tmp_path, tag: str, variant=None):
 
 def test_the_fin_set_doublet_equals_the_single_fin_one(built, tmp_path):
     set_summary, fin_set = _run(built, tmp_path, "fin_set")
-    one_summary, singles = _run(built, tmp_path, "single_fins", single_fins)
+    one_summary, singles = _run(built, tmp_path, "single_fins",
+                                lambda sc: single_fins(sc, tmp_path / "single_fin_system"))
     assert set_summary["mean_iterations"] == one_summary["mean_iterations"]
     assert len(fin_set) == len(singles) == round(STOP / 0.001) + 1
     delta = fin_set["aero_fins.delta[1]"]

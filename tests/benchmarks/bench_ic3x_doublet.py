@@ -4,7 +4,7 @@ the same run, so that figures from two machines (or two loads of one) compare.
 
     python tests/benchmarks/bench_ic3x_doublet.py [--stop T] [--shift] [--fmu-dir DIR]
         [--csv OUT] [--compare BASE.csv] [--no-predictor] [--interval H] [--profile OUT]
-        [--single-fins] [--coarse-body] [--shaft-fins] [--cpu]
+        [--single-fins] [--fine-body] [--shaft-fins] [--cpu]
 
 ``--cpu`` times the breakdown and the total in the process's CPU seconds (all its threads)
 instead of wall seconds: on a loaded shared machine the wall figures grow with the load, the
@@ -15,8 +15,9 @@ system call, 3-6 us here against 0.06 us for the wall clock: two per timed FMI c
 0.05, 0.15 and 0.25 s), so a short run covers the smooth phase and the doublet. ``--compare``
 prints, per recorded signal, the largest difference against a CSV of an earlier run over that
 signal's range (what issue 13's results tolerance is stated in). ``--single-fins`` runs the
-shipped scenario's twin with four single-fin aero FMUs instead of the fin set, ``--coarse-body``
-the body aero on the coarse mesh, ``--shaft-fins`` the fins on their root shafts (system
+shipped scenario's twin with four single-fin aero FMUs instead of the fin set, ``--fine-body``
+the body aero on the fine mesh (AeroIc3xBody; from the shipped coarse-mesh trim: for speed
+figures, its own trim is ``doublet_variants.write_body_scenario``), ``--shaft-fins`` the fins on their root shafts (system
 ``ic3x_aeroelastic_finset_shaft``, its FMUs AeroIc3xFinSetShaft and StructIc3xFinShaft in a
 ``--fmu-dir``) (:mod:`tests.benchmarks.doublet_variants`); ``HSV_NUMBA=0`` in
 the environment forces the aero FMUs' numpy path. Not a test: the machine is
@@ -154,14 +155,14 @@ def empty_call_cost(comp) -> float:
 
 def run(stop: float, shift: bool, fmu_dirs, csv: Path, interval: float | None,
         predictor: bool | None, scenario: Path = SCENARIO, profile: Path | None = None,
-        single_fins: bool = False, coarse_body: bool = False, shaft_fins: bool = False):
+        single_fins: bool = False, fine_body: bool = False, shaft_fins: bool = False):
     sc = load_scenario(scenario, fmu_dirs=fmu_dirs)
     if shaft_fins:
         doublet_variants.shaft_fins(sc, csv.parent / "shaft_system", fmu_dirs)
+    if fine_body:
+        doublet_variants.body_mesh(sc, csv.parent, doublet_variants.BODY_MESHES["fine"])
     if single_fins:
-        doublet_variants.single_fins(sc)
-    if coarse_body:
-        doublet_variants.coarse_body(sc, csv.parent)
+        doublet_variants.single_fins(sc, csv.parent)
     sc.experiment["stop"] = stop
     if interval:
         sc.experiment["output_interval"] = interval
@@ -278,8 +279,8 @@ def main(argv=None):
                     help="the groups' first iterate without the predictor")
     ap.add_argument("--single-fins", action="store_true",
                     help="four single-fin aero FMUs instead of the fin set")
-    ap.add_argument("--coarse-body", action="store_true",
-                    help="the body aero on the coarse mesh (AeroIc3xBodyCoarse)")
+    ap.add_argument("--fine-body", action="store_true",
+                    help="the body aero on the fine mesh (AeroIc3xBody)")
     ap.add_argument("--cpu", action="store_true",
                     help="time the breakdown and the total in this process's CPU seconds, not "
                          "wall seconds (a loaded shared machine)")
@@ -293,7 +294,7 @@ def main(argv=None):
     ref_before = machine_reference()
     wall, summary, stats, empty = run(args.stop, args.shift, dirs, args.csv, args.interval,
                                       False if args.no_predictor else None, args.scenario,
-                                      args.profile, args.single_fins, args.coarse_body,
+                                      args.profile, args.single_fins, args.fine_body,
                                       args.shaft_fins)
     # the reference before and after the run, their mean: the load of a shared machine drifts
     ref_after = machine_reference()

@@ -1,10 +1,10 @@
 """Variants of the README's aeroelastic doublet (issue 13) for the speed comparisons: the shipped
-scenario runs the four fins' aero in one fin-set FMU (``aero_fins``, AeroIc3xFinSet); its twin
-with four single-fin FMUs (``aero_fin1..4``, AeroIc3xFin, system ``ic3x_aeroelastic``) and the
-one on the coarse body mesh (AeroIc3xBodyCoarse), and the one with the fins on their root shafts
-(AeroIc3xFinSetShaft, StructIc3xFinShaft: system ``ic3x_aeroelastic_finset_shaft``, issue 12
-item 4) are made here from the loaded scenario, so the variants differ from the shipped run in
-nothing else.
+scenario runs the four fins' aero in one fin-set FMU (``aero_fins``, AeroIc3xFinSet) and the body
+aero on its coarse mesh level (AeroIc3xBodyCoarse); its twin with four single-fin FMUs
+(``aero_fin1..4``, AeroIc3xFin), the one on the fine body mesh (AeroIc3xBody), and the one with
+the fins on their root shafts (AeroIc3xFinSetShaft, StructIc3xFinShaft: system
+``ic3x_aeroelastic_finset_shaft``, issue 12 item 4) are made here from the loaded scenario, so the
+variants differ from the shipped run in nothing else.
 """
 from __future__ import annotations
 
@@ -36,16 +36,27 @@ def single_fin_name(name: str) -> str:
     return name
 
 
-def single_fins(sc: Scenario) -> Scenario:
+def single_fins(sc: Scenario, folder: Path | None = None) -> Scenario:
     """``sc`` (the shipped doublet, loaded) turned into its four-single-fin twin, in place: the
-    system ``ic3x_aeroelastic.ssd`` beside the fin-set one, the plan's ``aero_fins`` member
-    replaced by ``aero_fin1..4``, the inputs and outputs renamed by :func:`single_fin_name`."""
+    system ``ic3x_aeroelastic.ssd`` beside the fin-set one, with the fin-set system's body aero
+    (a copy written to ``folder`` when that is another mesh level than ``ic3x_aeroelastic``'s),
+    the plan's ``aero_fins`` member (and end-value entry) replaced by ``aero_fin1..4``, the
+    inputs and outputs renamed by :func:`single_fin_name`."""
     if sc.system_path.name != "ic3x_aeroelastic_finset.ssd":
         raise ValueError(f"{sc.path}: system {sc.system_path.name}, not the fin-set system")
+    body_aero = ssp.read_system(sc.system_path).components["aero"].source
     sc.system_path = sc.system_path.with_name("ic3x_aeroelastic.ssd")
+    if ssp.read_system(sc.system_path).components["aero"].source != body_aero:
+        if folder is None:
+            raise ValueError(f"{sc.path}: the fin-set system's body aero is {body_aero}; give a "
+                             "folder for the single-fin system on it")
+        body_mesh(sc, folder, Path(body_aero).stem)
+    fins = [f"aero_fin{k}" for k in range(1, N_FINS + 1)]
     for group in sc.plan["groups"].values():
-        group["members"] = [m for member in group["members"] for m in (
-            [f"aero_fin{k}" for k in range(1, N_FINS + 1)] if member == FIN_SET else [member])]
+        for key in ("members", "end_inputs"):
+            if key in group:
+                group[key] = [m for member in group[key]
+                              for m in (fins if member == FIN_SET else [member])]
     sc.inputs = {single_fin_name(k): v for k, v in sc.inputs.items()}
     sc.initial = {single_fin_name(k): v for k, v in sc.initial.items()}
     if sc.outputs is not None:
@@ -53,15 +64,24 @@ def single_fins(sc: Scenario) -> Scenario:
     return sc
 
 
-def coarse_body(sc: Scenario, folder: Path) -> Scenario:
-    """``sc`` with its body aero ``aero`` on the coarse mesh (AeroIc3xBodyCoarse, same variables):
-    a copy of its system written to ``folder`` with the component's source changed."""
+#: the body aero's mesh levels: level -> FMU
+BODY_MESHES = {"fine": "AeroIc3xBody", "coarse": "AeroIc3xBodyCoarse"}
+
+
+def body_mesh(sc: Scenario, folder: Path, fmu: str) -> Scenario:
+    """``sc`` with its body aero ``aero`` on another mesh level (``fmu``, one of
+    :data:`BODY_MESHES`' FMUs: the same variables): a copy of its system written to ``folder``
+    with the component's source changed."""
     system = ssp.read_system(sc.system_path)
     comp = system.components["aero"]
-    if not comp.source.endswith("AeroIc3xBody.fmu"):
-        raise ValueError(f"{sc.system_path}: aero is {comp.source}, not AeroIc3xBody")
-    comp.source = comp.source.replace("AeroIc3xBody.fmu", "AeroIc3xBodyCoarse.fmu")
-    path = Path(folder) / sc.system_path.name.replace(".ssd", "_coarse.ssd")
+    old = Path(comp.source).name
+    if old.removesuffix(".fmu") not in BODY_MESHES.values():
+        raise ValueError(f"{sc.system_path}: aero is {comp.source}, not a body mesh level")
+    comp.source = comp.source.replace(old, f"{fmu}.fmu")
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    level = next(k for k, v in BODY_MESHES.items() if v == fmu)
+    path = folder / sc.system_path.name.replace(".ssd", f"_{level}.ssd")
     ssp.write_system(system, path, for_libcosim=False)
     sc.system_path = path
     return sc
@@ -92,17 +112,19 @@ def shaft_fins(sc: Scenario, folder: Path, fmu_dirs) -> Scenario:
     return sc
 
 
-def write_coarse_scenario(folder: Path, fmu_dirs, source: Path | None = None) -> Path:
-    """The shipped doublet on the coarse body mesh as a scenario file of its own, to be trimmed
-    on that mesh (``hsv trim``) and run from its own trim: in ``folder``, the coarse system
-    (:func:`coarse_body`) and ``ic3x_aeroelastic_doublet_coarse.toml``, the shipped scenario's
-    text with its system, its ``initial_from`` (``trim/ic3x_aeroelastic_doublet_coarse.trim.toml``
-    beside it, written by ``hsv trim``) and its [trim] table's starts (the shipped trim's values:
-    the coarse trim is near) changed. Returns the scenario's path. Then::
+def write_body_scenario(folder: Path, fmu_dirs, level: str = "fine",
+                        source: Path | None = None) -> Path:
+    """The shipped doublet on another body mesh ``level`` (:data:`BODY_MESHES`) as a scenario
+    file of its own, to be trimmed on that mesh (``hsv trim``) and run from its own trim: in
+    ``folder``, its system (:func:`body_mesh`) and ``ic3x_aeroelastic_doublet_<level>.toml``,
+    the shipped scenario's text with its system, its ``initial_from``
+    (``trim/ic3x_aeroelastic_doublet_<level>.trim.toml`` beside it, written by ``hsv trim``) and
+    its [trim] table's starts (the shipped trim's values: the other level's trim is near)
+    changed. Returns the scenario's path. Then::
 
-        hsv trim FOLDER/ic3x_aeroelastic_doublet_coarse.toml --fmu-dir DIR
+        hsv trim FOLDER/ic3x_aeroelastic_doublet_fine.toml --fmu-dir DIR
         python tests/benchmarks/bench_ic3x_doublet.py --cpu --fmu-dir DIR \\
-            --scenario FOLDER/ic3x_aeroelastic_doublet_coarse.toml --compare FINE.csv
+            --scenario FOLDER/ic3x_aeroelastic_doublet_fine.toml --compare SHIPPED.csv
     """
     import tomllib
     from hsv_cosim.master.scenario import load_scenario
@@ -110,11 +132,11 @@ def write_coarse_scenario(folder: Path, fmu_dirs, source: Path | None = None) ->
                                        / "scenarios" / "ic3x_aeroelastic_doublet.toml")
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    sc = coarse_body(load_scenario(src, fmu_dirs=fmu_dirs), folder)
+    sc = body_mesh(load_scenario(src, fmu_dirs=fmu_dirs), folder, BODY_MESHES[level])
     text = src.read_text()
     spec = tomllib.loads(text)
     trim = tomllib.loads((src.parent / spec["initial_from"]).read_text())["trim"]["variables"]
-    name = "ic3x_aeroelastic_doublet_coarse"
+    name = f"ic3x_aeroelastic_doublet_{level}"
     lines = text.splitlines(keepends=True)
     current = None
     for k, line in enumerate(lines):
@@ -127,7 +149,7 @@ def write_coarse_scenario(folder: Path, fmu_dirs, source: Path | None = None) ->
         elif current == "" and line.startswith("name = "):
             current = tomllib.loads(line)["name"]
         elif current and line.startswith("start = "):
-            lines[k] = f"start = {trim[current]!r}  # the fine mesh's trim\n"
+            lines[k] = f"start = {trim[current]!r}  # the shipped scenario's trim\n"
             current = None
     path = folder / f"{name}.toml"
     path.write_text("".join(lines))
@@ -136,9 +158,10 @@ def write_coarse_scenario(folder: Path, fmu_dirs, source: Path | None = None) ->
 
 if __name__ == "__main__":
     import argparse
-    ap = argparse.ArgumentParser(description="write the doublet's coarse-body scenario "
-                                             "(write_coarse_scenario)")
+    ap = argparse.ArgumentParser(description="write the doublet's scenario on another body "
+                                             "mesh level (write_body_scenario)")
     ap.add_argument("folder", type=Path)
+    ap.add_argument("--level", choices=sorted(BODY_MESHES), default="fine")
     ap.add_argument("--fmu-dir", action="append", default=[])
     args = ap.parse_args()
-    print(write_coarse_scenario(args.folder, [Path(d) for d in args.fmu_dir]))
+    print(write_body_scenario(args.folder, [Path(d) for d in args.fmu_dir], args.level))
