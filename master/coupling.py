@@ -40,7 +40,7 @@ from hsv_cosim.fmus.contract import InputTiming
 from .component import ERROR, Component, FmuError
 from .plan import (Convergence, GaussSeidel, Group, Interpolation, Jacobi, Plan, PlanError,
                    gauss_seidel_order)
-from .plan_coupling import Predictor
+from .plan_coupling import IterateOn, Predictor
 from .ssp import Connection
 from .tearing import iterated_signals
 
@@ -526,7 +526,11 @@ class _ImplicitWindow:
     def __init__(self, engine: Engine, group: Group):
         self.engine, self.group = engine, group
         self.C = iterated_signals(engine, group)  # every coupling signal, or the torn ones
-        self.atol, self.rtol = _tolerances(group, [".".join(engine.signals[k]) for k in self.C])
+        torn = group.coupling.iterate_on is IterateOn.TORN
+        self.atol, self.rtol = _tolerances(
+            group, [".".join(engine.signals[k]) for k in self.C],
+            what=("torn coupling signals (iterate_on = 'torn': a member overwrites the others "
+                  "before they are read)") if torn else "coupling signals")
 
     def run(self, t: float, h: float):
         eng, g = self.engine, self.group
@@ -599,13 +603,15 @@ def _refused_input(e: FmuError) -> bool:
     return e.call == "fmi2SetReal" and e.status == ERROR
 
 
-def _tolerances(group: Group, signals: list[str], fallback: Convergence | None = None):
+def _tolerances(group: Group, signals: list[str], fallback: Convergence | None = None,
+                what: str = "coupling signals"):
     """Per signal (``component.variable``) the atol and rtol of its convergence entry in the
     (implicit) ``group``: the first that matches it; ``fallback`` for signals no entry matches,
     and for an explicit group. Without a fallback every signal must match, and every entry that
     is not the catch-all must be the first match of some signal: one that matches nothing is a
     typo, one whose signals all match an earlier entry would silently never be used.
-    Refusals are :class:`PlanError` of the group's key ``convergence``."""
+    Refusals are :class:`PlanError` of the group's key ``convergence``; ``what`` names the
+    signals in them."""
     if not group.iterated:
         measures = [fallback] * len(signals)
         return (np.array([m.atol for m in measures], dtype=float),
@@ -620,7 +626,7 @@ def _tolerances(group: Group, signals: list[str], fallback: Convergence | None =
             return f"entry {k + 1} (signals {list(entries[k].signals)})"
         lost = [s for s, k in zip(signals, first) if k is None]
         if lost:
-            fail(f"has no entry for the coupling signals {lost[:5]}"
+            fail(f"has no entry for the {what} {lost[:5]}"
                  f"{' ...' if len(lost) > 5 else ''} (entries' signals "
                  f"{[list(c.signals) for c in entries]}); add a catch-all entry, signals = '*'")
         used = set(first)
@@ -629,7 +635,7 @@ def _tolerances(group: Group, signals: list[str], fallback: Convergence | None =
                 continue
             hits = [s for s in signals if c.matches(s)]
             if not hits:
-                fail(f"{entry(k)} matches none of the group's coupling signals ({signals[:8]}"
+                fail(f"{entry(k)} matches none of the group's {what} ({signals[:8]}"
                      f"{' ...' if len(signals) > 8 else ''})")
             earlier = sorted({first[signals.index(s)] for s in hits})
             fail(f"{entry(k)} is never used: {' and '.join(entry(j) for j in earlier)} "

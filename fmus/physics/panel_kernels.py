@@ -252,8 +252,8 @@ def loads(vertices: np.ndarray, triangles: np.ndarray, *, mach: float, p_inf: fl
     :func:`available`); ``compiled=True`` without numba raises ImportError. ``table``
     (default :func:`tabled`): the compiled kernel's steady panel state from its per-call
     table (``panel_kernels_numba.steady_table``: relative error on p, T, M2 below
-    ``TABLE_BOUND`` = 1e-10 for 2 <= M <= 12, exact elsewhere) instead of per panel; the
-    numpy path is always exact."""
+    ``TABLE_BOUND`` = 1e-10 for 2 <= M <= 12 and 1.1 <= gamma <= 1.67, exact elsewhere)
+    instead of per panel; the numpy path is always exact."""
     kernels = _select(compiled)
     if kernels is None:
         return pa.loads(vertices, triangles, mach=mach, p_inf=p_inf, alpha=alpha, beta=beta,

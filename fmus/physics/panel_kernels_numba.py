@@ -21,7 +21,7 @@ exact panel states, some 0.1 ms, kept for the last few freestreams) in three pie
 the regime boundaries, and a panel interpolates (quintic) in its regime's piece; the regime
 tests stay the exact ones, the detached and separated states and the panels within a small
 band of theta_max or theta_min are exact. Relative error on p, T, M2 below TABLE_BOUND = 1e-10
-for 2 <= M <= 12, gamma 1.1-1.67 (measured at most 6.4e-11; exact outside that Mach range);
+for 2 <= M <= 12, gamma 1.1-1.67 (measured at most 6.4e-11; exact outside those ranges);
 the unsteady piston correction is applied per panel on top, as before. The IC3X body's loads:
 200 -> 110 ns per panel on one thread (an oblique panel interpolates p, T, M2 directly; an
 expansion panel tan(mu2), then M2, T and p = T^(g/(g-1)) exactly). With the table off the
@@ -293,9 +293,9 @@ def _steady_panel(m, th, s, g, theta_max, beta_max, nu1, nu_max, theta_min, weak
 #: nodes per piece of the per-call steady-state table (:func:`steady_table`): three pieces
 #: (oblique near theta = 0, oblique up to theta_max, expansion) of quintic interpolation;
 #: its measured error on p, T, M2 is below :data:`TABLE_BOUND` for M in [TABLE_M_MIN,
-#: TABLE_M_MAX], gamma 1.1-1.67 (tests/physics/test_panel_kernels_tables.py; with 192 nodes
-#: 3.2e-10 at gamma 1.1, M 12, and 1.4e-10 at gamma 1.4, M 2: above it); 3 x 256 exact
-#: panel states cost some 0.1 ms per freestream (panel_kernels keeps the last few)
+#: TABLE_M_MAX], gamma in [TABLE_G_MIN, TABLE_G_MAX] (tests/physics/test_panel_kernels_tables.py;
+#: with 192 nodes 3.2e-10 at gamma 1.1, M 12, and 1.4e-10 at gamma 1.4, M 2: above it);
+#: 3 x 256 exact panel states cost some 0.1 ms per freestream (panel_kernels keeps the last few)
 TABLE_NODES = 256
 #: the stated relative error bound of the table on p/p_inf, T/T_inf and M2 (what the tests
 #: check; measured at most 6.4e-11, at gamma 1.1 and M 12; 8e-12 at gamma 1.4)
@@ -304,6 +304,10 @@ TABLE_BOUND = 1e-10
 #: above, the oblique shock varies on a scale 1/M in theta near the Mach wave that 192 nodes
 #: no longer resolve to the bound)
 TABLE_M_MIN, TABLE_M_MAX = 2.0, 12.0
+#: the ratios of specific heats the table is used at (outside: exact): nearer 1 the error grows
+#: past the bound (measured at M 12: 1.2e-10 at gamma 1.05, 2.3e-10 at 1.01, the aero FMUs'
+#: lowest accepted gamma)
+TABLE_G_MIN, TABLE_G_MAX = 1.1, 1.67
 #: expansion panels within this many radians of theta_min (the nu_max end, where M2 -> inf
 #: and p -> 0) use the exact solution: there even the exact one is conditioned only to
 #: eps nu_max / (theta - theta_min)
@@ -375,11 +379,11 @@ def steady_table(m, g, upstream, weak, inv_h, nu_tab, nu_inv_h):
     gamma near 1 has theta_min below it). Returns (tab, params): params = (use, the lowest
     tabled theta max(theta_min + TABLE_EXP_BAND, -pi/2), a, nodes per unit theta on [0, a],
     sqrt(theta_max - a), nodes per unit u, e, nodes per unit theta on [e, 0]); use = 0 (the
-    table is not built) outside TABLE_M_MIN..TABLE_M_MAX."""
+    table is not built) outside TABLE_M_MIN..TABLE_M_MAX or TABLE_G_MIN..TABLE_G_MAX."""
     n = TABLE_NODES
     tab = np.zeros(7 * n)
     par = np.zeros(8)
-    if not TABLE_M_MIN <= m <= TABLE_M_MAX:
+    if not (TABLE_M_MIN <= m <= TABLE_M_MAX and TABLE_G_MIN <= g <= TABLE_G_MAX):
         return tab, par
     theta_max, nu1, theta_min = upstream[0], upstream[2], upstream[4]
     sb = math.sin(upstream[1])
@@ -459,7 +463,8 @@ def _panel_load(i, x, tri, vel, v_dir, inv_a, method, m, g, p_inf, upstream, wea
     f = -(p - p_inf) A n, into the output arrays. ``upstream``: (theta_max, beta_max, nu1,
     nu_max, theta_min, Newtonian Cp_max); ``weak``, ``inv_h``: the call's :func:`weak_table`,
     ``nu_tab``, ``nu_inv_h``: :func:`nu_table` of ``g``; ``steady``, ``par``: the call's
-    :func:`steady_table` (par[0] = 0: the exact state). Scalars only: no small arrays allocated per panel."""
+    :func:`steady_table` (par[0] = 0: the exact state). Scalars only: no small arrays
+    allocated per panel."""
     third = 1.0 / 3.0
     i0, i1, i2 = tri[i, 0], tri[i, 1], tri[i, 2]
     ax, ay, az = x[i0, 0], x[i0, 1], x[i0, 2]

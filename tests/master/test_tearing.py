@@ -115,3 +115,18 @@ def test_a_longer_recurrence_follows_ringing_not_changing_the_solution(test_fmus
           f"from the exact converged solution {np.abs(rec - exact).max():.2e}")
     assert sum(it_rec.values()) < 0.8 * sum(it_lin.values())
     assert np.abs(rec - exact).max() <= tol * max(1.0, np.abs(exact).max())
+
+
+def test_an_entry_matching_only_forward_signals_is_refused_as_torn(test_fmus):
+    """With iterate_on = "torn" a convergence entry for a signal that is not torn (m1.x: m1
+    writes it before m2 reads it) matches none of the iterated signals; the refusal says they
+    are the torn ones, not that m1.x is no coupling signal."""
+    from hsv_cosim.master.plan import Convergence
+    plan = Group("root", ["m1", "m2"], coupling=Implicit(
+        convergence=[Convergence(("m1.x",), atol=1e-8, rtol=0.0), Convergence(atol=1e-8,
+                                                                              rtol=1e-8)],
+        iterate_on="torn"))
+    with pytest.raises(PlanError, match=r"entry 1 \(signals \['m1.x'\]\) matches none of the "
+                                        r"group's torn coupling signals \(iterate_on = 'torn'"):
+        with simulation(test_fmus, WEAK, 0.1, 0.2, plan=plan) as sim:
+            sim.initialize()

@@ -203,6 +203,19 @@ def test_steady_table_only_in_its_mach_range(kernels):
             assert pk._steady_table(m, 1.4)[1][0] == 0.0
 
 
+def test_steady_table_only_in_its_gamma_range(kernels):
+    """Below gamma 1.1 (the aero FMUs accept 1.01: there the table's error reached 2.3e-10 at
+    M 12, above the bound) and above 1.67 no table is built and the state is the exact one,
+    bit for bit; at 1.1 and 1.67 it is."""
+    th = np.linspace(-0.5 * np.pi, 0.5 * np.pi, 301)
+    for g in (1.01, 1.05, 1.0999, 1.6701, 2.0):
+        exact, table, par = _steady_pair(kernels, 12.0, g, th)
+        assert par[0] == 0.0, g
+        np.testing.assert_array_equal(table, exact)
+    for g in (1.1, 1.67):
+        assert _steady_pair(kernels, 12.0, g, th)[2][0] == 1.0
+
+
 def test_table_switch(kernels, monkeypatch):
     """HSV_AERO_TABLE (default 1) and ``table=``: on, the loads differ from the exact ones by
     round-off-level amounts only; off (0 or table=False), the exact state."""
