@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanel" guid="{950b18f8-822d-ad88-8305-697b5755ed6b}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+f0f077f65461" description="Piston-theory loads on the 2-D flutter panel (a simply supported strip on the upper surface; builders/panel_datasets.py).">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroFlutterPanel" guid="{64fb89f9-1ee5-1409-6fc4-7cf9614e6db1}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+b46d772bb807" description="Piston-theory loads on the 2-D flutter panel (a simply supported strip on the upper surface; builders/panel_datasets.py).">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroFlutterPanel" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -46,7 +46,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0005"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+f0f077f65461" codeHash="f0f077f65461c0a4369ffa93991f6d26352f748be5106dcdf219161822149061" bundle="hsvlib_f0f077f65461" pythonfmu="0.7.0" dataRecipe="81d85eddcb9b85aab1f208713f3e003e0bb86234eac80c668090a453081d1bcd"/>
+      <Build id="0.1.0+b46d772bb807" codeHash="b46d772bb8079db7a1b5ae34424b0d375349ca9309d08204b60d84ccec4b0063" bundle="hsvlib_b46d772bb807" pythonfmu="0.7.0" dataRecipe="81d85eddcb9b85aab1f208713f3e003e0bb86234eac80c668090a453081d1bcd"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

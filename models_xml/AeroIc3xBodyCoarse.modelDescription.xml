@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xBodyCoarse" guid="{148e0b49-9a29-7f18-8d68-c2157280ce5e}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+f0f077f65461" description="Aerodynamic loads of the IC3X body, coarse mesh level (3,696 panels; against the refined limit at Mach 6 and 2.76 deg: F_x 1.7 %, F_z 0.49 %, M_y 1.2 %, the 14,240-panel AeroIc3xBody 0.62 %, 0.17 %, 0.41 %): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
+<fmiModelDescription fmiVersion="2.0" modelName="AeroIc3xBodyCoarse" guid="{b57e6a7a-f28a-d079-37ef-ccf4aafe36ad}" generationTool="hsv-cosim 0.1.0 (PythonFMU 0.7.0)" variableNamingConvention="structured" author="hsv-cosim developers" license="MIT" version="0.1.0+b46d772bb807" description="Aerodynamic loads of the IC3X body, coarse mesh level (3,696 panels; against the refined limit at Mach 6 and 2.76 deg: F_x 1.7 %, F_z 0.49 %, M_y 1.2 %, the 14,240-panel AeroIc3xBody 0.62 %, 0.17 %, 0.41 %): modified Newtonian, shock-expansion with the unsteady piston-theory correction, or piston theory per panel (Klock 2017, section 2.4); forces, moments, generalised forces, heating-station edge conditions.">
   <CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" modelIdentifier="AeroIc3xBodyCoarse" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="K">
@@ -51,7 +51,7 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <VendorAnnotations>
     <Tool name="hsv-cosim">
-      <Build id="0.1.0+f0f077f65461" codeHash="f0f077f65461c0a4369ffa93991f6d26352f748be5106dcdf219161822149061" bundle="hsvlib_f0f077f65461" pythonfmu="0.7.0" dataRecipe="80b0a6bff282fc3c887e5a9d423ffecddfd912bc0b712051b9d8e0c01cf311f8"/>
+      <Build id="0.1.0+b46d772bb807" codeHash="b46d772bb8079db7a1b5ae34424b0d375349ca9309d08204b60d84ccec4b0063" bundle="hsvlib_b46d772bb807" pythonfmu="0.7.0" dataRecipe="80b0a6bff282fc3c887e5a9d423ffecddfd912bc0b712051b9d8e0c01cf311f8"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
