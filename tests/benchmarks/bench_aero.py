@@ -27,6 +27,7 @@ Not a test: timings are noisy on shared machines.
 """
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import os
 import sys
@@ -96,6 +97,25 @@ def _timed(cycle) -> tuple[float, float]:
     return best
 
 
+@contextlib.contextmanager
+def _environment():
+    """Yields ``use(env)``, which puts one mode's environment (the variables of :data:`ENV`
+    cleared, then ``env``'s set); the caller's values of :data:`ENV` come back at the end."""
+    saved = {k: os.environ.get(k) for k in ENV}
+
+    def use(env: dict):
+        for k in saved:
+            os.environ.pop(k, None)
+        os.environ.update(env)
+    try:
+        yield use
+    finally:
+        for k, v in saved.items():
+            os.environ.pop(k, None)
+            if v is not None:
+                os.environ[k] = v
+
+
 def numpy_vs_compiled(fmus: dict[str, Path], rounds: int = 3):
     """Section 3: per evaluation, numpy, compiled on one thread and on all, in machine-reference
     units, interleaved over ``rounds``."""
@@ -115,20 +135,14 @@ def numpy_vs_compiled(fmus: dict[str, Path], rounds: int = 3):
         for inst in group:
             inst.set(FLIGHT)
     cycles = {label: [evaluation(i) for i in group] for label, group in insts.items()}
-    saved = {k: os.environ.get(k) for k in ENV}
     times = {label: {m: (float("inf"),) * 2 for m in MODES} for label in cycles}
-    for _ in range(rounds):
-        for label, group in cycles.items():
-            for mode, env in MODES.items():
-                for k in saved:
-                    os.environ.pop(k, None)
-                os.environ.update(env)
-                t = _timed(lambda: [c() for c in group])
-                times[label][mode] = min(times[label][mode], t)
-    for k, v in saved.items():
-        os.environ.pop(k, None)
-        if v is not None:
-            os.environ[k] = v
+    with _environment() as use:
+        for _ in range(rounds):
+            for label, group in cycles.items():
+                for mode, env in MODES.items():
+                    use(env)
+                    t = _timed(lambda: [c() for c in group])
+                    times[label][mode] = min(times[label][mode], t)
     print(f"\nAero evaluations as the doublet asks for them (set motion, get all outputs); "
           f"machine reference: shock-expansion on 21,315 panels {ref * 1e3:.2f} ms; numba "
           f"threads {numba.config.NUMBA_NUM_THREADS}; load {os.getloadavg()[0]:.1f}")
@@ -166,22 +180,16 @@ def before_after(old: Path, new: Path, rounds: int = 5):
     insts = {"old": _set_instances(old), "new": _set_instances(new)}
     cycles = {v: {k: evaluation(i) for k, i in d.items()} for v, d in insts.items()}
     modes = {**{m: MODES[m] for m in ("1 thread", "all threads")}, **EXACT}
-    saved = {k: os.environ.get(k) for k in ENV}
     best = {}
-    for _ in range(rounds):
-        for label in ("body", "fin set"):
-            for mode, env in modes.items():
-                for k in saved:
-                    os.environ.pop(k, None)
-                os.environ.update(env)
-                for version in ("old", "new"):
-                    key = (label, mode, version)
-                    t = _timed(cycles[version][label])
-                    best[key] = tuple(min(a, b) for a, b in zip(best.get(key, t), t))
-    for k, v in saved.items():
-        os.environ.pop(k, None)
-        if v is not None:
-            os.environ[k] = v
+    with _environment() as use:
+        for _ in range(rounds):
+            for label in ("body", "fin set"):
+                for mode, env in modes.items():
+                    use(env)
+                    for version in ("old", "new"):
+                        key = (label, mode, version)
+                        t = _timed(cycles[version][label])
+                        best[key] = tuple(min(a, b) for a, b in zip(best.get(key, t), t))
     print(f"\nBefore/after per evaluation (set motion, get all outputs), interleaved, best of "
           f"{rounds}; machine reference {ref * 1e3:.2f} ms = 1 unit; load "
           f"{os.getloadavg()[0]:.1f}\nold: {old}\nnew: {new}")
